@@ -1,0 +1,239 @@
+#include "cli.hpp"
+
+#include <filesystem>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "vesselsim/sim/atomic_file.hpp"
+#include "vesselsim/sim/csv_table.hpp"
+#include "vesselsim/sim/decay_analysis.hpp"
+#include "vesselsim/sim/model.hpp"
+#include "vesselsim/sim/run.hpp"
+#include "vesselsim/sim/scenario.hpp"
+
+namespace vesselsim::app {
+namespace {
+
+namespace fs = std::filesystem;
+using sim::InputError;
+
+constexpr int kOk = 0, kInternal = 1, kBadInput = 2, kAbnormal = 3;
+
+struct RunArgs {
+  std::string scenario, out_dir;
+  std::optional<double> duration, dt;
+  std::optional<std::uint64_t> seed;
+  bool quiet = false;
+};
+struct DecayArgs {
+  std::string csv, signal, time;
+  int skip_cycles = 0;
+  std::optional<double> baseline, inertia;
+  bool json = false;
+};
+
+sim::Scenario LoadWithOverrides(const RunArgs& a) {
+  sim::Scenario s = sim::LoadScenario(a.scenario);
+  const auto bad = [&](const std::string& flag, const std::string& expected, double found) {
+    std::ostringstream f;
+    f << found;
+    throw InputError({{{"command line", 0, 0, flag}, expected, f.str(), {}}});
+  };
+  if (a.duration) {
+    if (!(*a.duration > 0 && *a.duration <= 1e7)) bad("--duration", "a number in (0, 1e7] s", *a.duration);
+    s.simulation.duration = *a.duration;
+  }
+  if (a.dt) {
+    if (!(*a.dt > 0 && *a.dt <= 0.1)) bad("--dt", "a number in (0, 0.1] s", *a.dt);
+    s.simulation.dt = *a.dt;
+    s.dt_mark = {"command line", 0, 0, "--dt"};
+  }
+  if (a.seed) s.simulation.seed = *a.seed;
+  return s;
+}
+
+void PrintHydrostatics(const sim::Model& m, std::ostream& out) {
+  const auto& h = m.hydrostatics;
+  out << std::fixed << std::setprecision(3);
+  out << "  mass " << m.mass.mass << " kg, displacement " << h.displacement_m3 * 1000 << " L, draft "
+      << h.draft_m << " m, freeboard " << h.freeboard_m << " m\n"
+      << "  waterplane " << h.waterplane_area_m2 << " m^2, KB " << h.kb_m << " m, KG " << h.kg_m << " m, GM_T "
+      << h.gm_transverse_m << " m, GM_L " << h.gm_longitudinal_m << " m, reserve buoyancy "
+      << h.reserve_buoyancy_kg << " kg\n"
+      << "  natural periods (analytic): heave " << m.natural.period_s[0] << " s, roll " << m.natural.period_s[1]
+      << " s, pitch " << m.natural.period_s[2] << " s\n";
+  out.unsetf(std::ios::floatfield);
+}
+
+int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
+  const sim::Scenario scenario = LoadWithOverrides(a);
+  const auto model = sim::Compile(scenario);
+  const std::string dir = a.out_dir.empty() ? (fs::path("runs") / scenario.name).string() : a.out_dir;
+  const sim::RunResult r = sim::Run(*model);
+  fs::create_directories(dir);
+  const std::string log_path = (fs::path(dir) / "log.csv").string();
+  const std::string summary_path = (fs::path(dir) / "summary.json").string();
+  sim::WriteFileAtomically(log_path, r.log.ToText());
+  sim::WriteFileAtomically(summary_path, r.summary.dump(2) + "\n");
+  if (!a.quiet) {
+    out << "vesselsim run: " << scenario.name << " (" << scenario.vessel.name << ", "
+        << model->hull_B.TriangleCount() << " hull triangles, dt " << model->dt << " s)\n";
+    PrintHydrostatics(*model, out);
+    out << std::setprecision(4) << "  simulated " << r.final_state.t << " s in " << r.wall_time_s << " s: "
+        << r.summary["real_time_factor"].get<double>() << "x real time, status "
+        << r.summary["status"].get<std::string>() << "\n";
+    if (r.decay) {
+      const int dof = model->decay_signal == "heave" ? 0 : model->decay_signal == "roll" ? 1 : 2;
+      out << "  " << model->decay_signal << " decay: period " << r.decay->period_s << " s (analytic "
+          << model->natural.period_s[dof] << " s), log decrement " << r.decay->log_decrement
+          << ", damping ratio " << r.decay->damping_ratio << " over " << r.decay->cycles << " cycles\n";
+    } else if (!r.decay_error.empty()) {
+      out << "  " << model->decay_signal << " decay: not measured: " << r.decay_error << "\n";
+    }
+    out << "  wrote " << log_path << "\n  wrote " << summary_path << "\n";
+  }
+  if (r.final_state.status != sim::RunStatus::kOk) {
+    err << "vesselsim: run ended early: " << r.final_state.reason << "\n";
+    return kAbnormal;
+  }
+  return kOk;
+}
+
+int DoValidate(const std::string& path, std::ostream& out) {
+  const auto model = sim::Compile(sim::LoadScenario(path));
+  out << path << ": valid (" << model->scenario.name << ", " << model->hull_B.TriangleCount() << " hull triangles)\n";
+  PrintHydrostatics(*model, out);
+  if (model->hydrostatics.gm_transverse_m <= 0 || model->hydrostatics.gm_longitudinal_m <= 0) {
+    out << "  warning: negative metacentric height: the vessel is unstable upright and will capsize\n";
+  }
+  return kOk;
+}
+
+int DoHydrostatics(const std::string& path, bool json, std::ostream& out) {
+  const auto model = sim::Compile(sim::LoadScenario(path));
+  if (json) {
+    nlohmann::json j = sim::HydrostaticsJson(*model);
+    j["analytic"] = {{"heave_period_s", model->natural.period_s[0]},
+                     {"roll_period_s", model->natural.period_s[1]},
+                     {"pitch_period_s", model->natural.period_s[2]}};
+    out << j.dump(2) << "\n";
+  } else {
+    out << model->scenario.name << ":\n";
+    PrintHydrostatics(*model, out);
+  }
+  return kOk;
+}
+
+int DoDecay(const DecayArgs& a, std::ostream& out) {
+  const sim::CsvTable table = sim::ReadCsv(a.csv);
+  const auto column = [&](const std::string& name, const std::string& flag) {
+    const int i = table.Find(name);
+    if (i < 0) {
+      std::string names;
+      for (const auto& c : table.columns) names += (names.empty() ? "" : ", ") + c;
+      throw InputError({{{a.csv, 1, 1, flag}, "a column of the header (" + names + ")", "'" + name + "'", {}}});
+    }
+    return i;
+  };
+  const int signal = column(a.signal, "--signal");
+  const int time = a.time.empty() ? 0 : column(a.time, "--time");
+  sim::DecayOptions o;
+  o.skip_cycles = a.skip_cycles;
+  o.baseline = a.baseline;
+  o.inertia = a.inertia;
+  const std::string& name = table.columns[signal];
+  if (name.size() > 4 && name.substr(name.size() - 4) == "_deg") o.to_si = std::numbers::pi / 180;
+  const sim::DecayResult d = sim::AnalyseDecay(table.Column(time), table.Column(signal), o);
+  if (a.json) {
+    out << sim::DecayJson(d, name).dump(2) << "\n";
+    return kOk;
+  }
+  out << std::setprecision(6) << name << " free decay, " << d.cycles << " cycles from t = " << d.used_peaks.front().t
+      << " s (baseline " << d.baseline << ")\n"
+      << "  first / last peak     " << d.used_peaks.front().value << " / " << d.used_peaks.back().value << "\n"
+      << "  damped period         " << d.period_s << " s\n"
+      << "  log decrement         " << d.log_decrement << "\n"
+      << "  damping ratio         " << d.damping_ratio << "  (paper's delta/(4 pi): " << d.damping_ratio_paper_convention << ")\n"
+      << "  damped frequency      " << d.damped_frequency_rad_s << " rad/s\n"
+      << "  natural frequency     " << d.natural_frequency_rad_s << " rad/s\n";
+  if (d.stiffness) {
+    out << "  stiffness             " << *d.stiffness << "\n  damping               " << *d.damping
+        << "\n  critical damping      " << *d.critical_damping << "\n";
+  }
+  if (d.p) out << "  p-q fit               zeta = " << *d.p << " + " << *d.q << " * amplitude\n";
+  if (d.linear_damping) {
+    out << "  B1 (linear)           " << *d.linear_damping << "\n  B2 (quadratic)        " << *d.quadratic_damping << "\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"vesselsim: 6-DOF simulator of small autonomous surface vehicles", "vesselsim"};
+  app.require_subcommand(1);
+  RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "run a scenario: writes DIR/log.csv and DIR/summary.json");
+  run_cmd->add_option("scenario", run.scenario, "scenario YAML file")->required();
+  run_cmd->add_option("-o,--output", run.out_dir, "run folder (default runs/<scenario name>)");
+  run_cmd->add_option("--duration", run.duration, "override simulation.duration_s [s]");
+  run_cmd->add_option("--dt", run.dt, "override simulation.dt_s [s]");
+  run_cmd->add_option("--seed", run.seed, "override simulation.seed");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing on success");
+
+  std::string validate_path;
+  auto* validate_cmd = app.add_subcommand("validate", "check a scenario without running it");
+  validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required();
+
+  std::string statics_path;
+  bool statics_json = false;
+  auto* statics_cmd = app.add_subcommand("hydrostatics", "equilibrium, displacement, GM and natural periods");
+  statics_cmd->add_option("scenario", statics_path, "scenario YAML file")->required();
+  statics_cmd->add_flag("--json", statics_json, "print JSON");
+
+  DecayArgs decay;
+  auto* decay_cmd = app.add_subcommand("decay", "free-decay analysis of a CSV column");
+  decay_cmd->add_option("csv", decay.csv, "CSV file with a header row")->required();
+  decay_cmd->add_option("--signal", decay.signal, "column (or column prefix: heave, roll, pitch)")->required();
+  decay_cmd->add_option("--time", decay.time, "time column (default the first)");
+  decay_cmd->add_option("--skip-cycles", decay.skip_cycles, "same-sign peaks to skip at the start")
+      ->check(CLI::Range(0, 100));
+  decay_cmd->add_option("--baseline", decay.baseline, "equilibrium value (default: estimated)");
+  decay_cmd->add_option("--inertia", decay.inertia, "m or I + A [SI]: adds stiffness and damping")
+      ->check(CLI::PositiveNumber);
+  decay_cmd->add_flag("--json", decay.json, "print JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return kOk;
+  } catch (const CLI::CallForAllHelp&) {
+    out << app.help("", CLI::AppFormatMode::All);
+    return kOk;
+  } catch (const CLI::ParseError& e) {
+    err << "vesselsim: " << e.what() << "\n" << "run 'vesselsim --help' for usage\n";
+    return kBadInput;
+  }
+  try {
+    if (run_cmd->parsed()) return DoRun(run, out, err);
+    if (validate_cmd->parsed()) return DoValidate(validate_path, out);
+    if (statics_cmd->parsed()) return DoHydrostatics(statics_path, statics_json, out);
+    if (decay_cmd->parsed()) return DoDecay(decay, out);
+  } catch (const InputError& e) {
+    err << e.what() << "\n";
+    return kBadInput;
+  } catch (const sim::DecayError& e) {
+    err << "vesselsim decay: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    err << "vesselsim: internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+  return kInternal;
+}
+
+}  // namespace vesselsim::app

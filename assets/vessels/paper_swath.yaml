@@ -1,0 +1,44 @@
+# The paper's PVC SWATH water-quality boat, reconstructed. Vessel frame: x forward, y starboard,
+# z down, origin midships on the centreline at the keel (the bottom of the pontoons); points above
+# the keel have negative z. Every number is argued in assets/vessels/paper_swath.md.
+name: paper_swath
+hull:
+  type: swath
+  pontoons:            # 4-inch SDR 35 PVC drain pipe (ASTM D3034): OD 107.1 mm, wall 3.06 mm
+    diameter_m: 0.1071
+    wall_m: 0.00306
+    length_m: 1.00
+    spacing_m: 0.80    # centre to centre
+  struts:              # 4-inch SDR 35 PVC like the pontoons, two per pontoon
+    diameter_m: 0.1071
+    wall_m: 0.00306
+    height_m: 0.35     # from the pontoon top to the deck's underside
+    x_m: [-0.42, 0.42]
+  deck:                # 9 mm marine plywood
+    length_m: 0.60
+    width_m: 0.90
+    thickness_m: 0.009
+  mesh:
+    around: 32
+    max_edge_m: 0.05
+materials:
+  pvc_density_kg_m3: 1400
+  deck_density_kg_m3: 600
+masses:
+  - {name: ballast_port, mass_kg: 2.15, position_m: [0.0, -0.40, -0.02], size_m: [0.60, 0.06, 0.03]}
+  - {name: ballast_starboard, mass_kg: 2.15, position_m: [0.0, 0.40, -0.02], size_m: [0.60, 0.06, 0.03]}
+  - {name: thruster_port_fore, mass_kg: 0.73, position_m: [0.45, -0.40, 0.03]}
+  - {name: thruster_port_aft, mass_kg: 0.73, position_m: [-0.45, -0.40, 0.03]}
+  - {name: thruster_starboard_fore, mass_kg: 0.73, position_m: [0.45, 0.40, 0.03]}
+  - {name: thruster_starboard_aft, mass_kg: 0.73, position_m: [-0.45, 0.40, 0.03]}
+  - {name: battery, mass_kg: 2.2, position_m: [0.0, 0.0, -0.514], size_m: [0.15, 0.065, 0.095]}
+  - {name: electronics_box, mass_kg: 1.0, position_m: [0.0, 0.0, -0.527], size_m: [0.30, 0.20, 0.12]}
+  - {name: ph_probe_casing, mass_kg: 0.15, position_m: [0.40, -0.40, -0.12], size_m: [0.04, 0.04, 0.20]}
+  - {name: ec_probe_casing, mass_kg: 0.15, position_m: [-0.40, 0.40, -0.12], size_m: [0.04, 0.04, 0.20]}
+payload:
+  mass_kg: 0.0
+  position_m: [0.0, 0.0, -0.517]
+  size_m: [0.25, 0.25, 0.10]
+damping:
+  ratio: {heave: 0.05, roll: 0.02, pitch: 0.03}
+  time_constant_s: {surge: 5.0, sway: 5.0, yaw: 5.0}

@@ -1,0 +1,12 @@
+# hydro: water and what it does to a hull. Eigen only (DESIGN.md, the rooms).
+add_library(vesselsim_hydro
+  geometry.cpp
+  triangle_mesh.cpp
+  hull_shapes.cpp
+  mass_properties.cpp
+  free_surface_clip.cpp
+  hull_pressure.cpp
+  hydrostatics.cpp
+  added_mass.cpp)
+target_include_directories(vesselsim_hydro PUBLIC include)
+target_link_libraries(vesselsim_hydro PUBLIC Eigen3::Eigen PRIVATE vesselsim_warnings)

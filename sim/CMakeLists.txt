@@ -1,0 +1,17 @@
+# sim: scenario files -> model -> state -> step (DESIGN.md, the rooms).
+add_library(vesselsim_sim
+  input_error.cpp
+  yaml_reader.cpp
+  scenario_loader.cpp
+  mesh_file.cpp
+  model_compiler.cpp
+  bullet_body.cpp
+  simulator.cpp
+  csv_table.cpp
+  atomic_file.cpp
+  decay_analysis.cpp
+  run.cpp)
+target_include_directories(vesselsim_sim PUBLIC include)
+target_link_libraries(vesselsim_sim
+  PUBLIC vesselsim_hydro nlohmann_json::nlohmann_json yaml-cpp
+  PRIVATE PkgConfig::BULLET assimp::assimp vesselsim_warnings)

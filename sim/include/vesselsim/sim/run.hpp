@@ -1,0 +1,40 @@
+#pragma once
+// A whole run: step the model for its duration, record the log, measure, summarise.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "vesselsim/sim/csv_table.hpp"
+#include "vesselsim/sim/decay_analysis.hpp"
+#include "vesselsim/sim/model.hpp"
+#include "vesselsim/sim/state.hpp"
+
+namespace vesselsim::sim {
+
+struct RunResult {
+  CsvTable log;                // one row per log period: see LogColumns()
+  State final_state;
+  double wall_time_s = 0;
+  std::optional<DecayResult> decay;
+  std::string decay_error;     // why the decay analysis found nothing, if it was asked for
+  nlohmann::json summary;      // everything above, as summary.json
+};
+
+// Log columns, each with its unit: time, NED position of the CG, heave from equilibrium, ZYX Euler
+// angles, body velocities, and the hydrodynamic force and moment (pressure + damping) in body axes.
+const std::vector<std::string>& LogColumns();
+
+// Runs to the end or until the state goes bad (status in the result).
+RunResult Run(const Model& model);
+
+// The decay analysis of a logged signal (heave, roll or pitch) with the model's inertia and its
+// equilibrium as the baseline.
+DecayResult AnalyseLoggedDecay(const Model& model, const CsvTable& log, const std::string& signal, int skip_cycles);
+
+// JSON forms shared by summary.json and the CLI's --json.
+nlohmann::json DecayJson(const DecayResult& d, const std::string& signal);
+nlohmann::json HydrostaticsJson(const Model& model);
+
+}  // namespace vesselsim::sim

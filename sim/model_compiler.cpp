@@ -1,0 +1,251 @@
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "vesselsim/hydro/hull_shapes.hpp"
+#include "vesselsim/sim/mesh_file.hpp"
+#include "vesselsim/sim/model.hpp"
+
+namespace vesselsim::sim {
+namespace {
+
+using hydro::MassProperties;
+using hydro::TriangleMesh;
+
+std::string Fmt(double v, int precision = 4) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
+
+int Segments(double length, double max_edge) { return std::max(1, static_cast<int>(std::ceil(length / max_edge - 1e-9))); }
+
+// The parametric SWATH in the vessel frame: keel (pontoon bottoms) at z = 0, deck on top.
+VesselGeometry BuildSwath(const SwathHull& s, const VesselSpec& v) {
+  VesselGeometry g;
+  std::vector<MassProperties> parts;
+  const double rp = s.pontoon_diameter / 2, rs = s.strut_diameter / 2;
+  const double z_pontoon = -rp, z_strut_bottom = -s.pontoon_diameter;
+  const double z_strut_top = z_strut_bottom - s.strut_height;
+  for (double side : {-1.0, 1.0}) {
+    const double y = side * s.pontoon_spacing / 2;
+    const Vec3 aft(-s.pontoon_length / 2, y, z_pontoon), fore(s.pontoon_length / 2, y, z_pontoon);
+    const TriangleMesh pontoon = hydro::MakeCylinder(aft, fore, rp, s.around, Segments(s.pontoon_length, s.max_edge));
+    g.hull_V.Append(pontoon);
+    parts.push_back(hydro::ThinShell(pontoon, v.pvc_density, s.pontoon_wall));  // end caps included
+    g.cylinders_V.push_back({aft, fore, rp, true});
+    for (double x : s.strut_x) {
+      // A strut stands on the pontoon's top line and carries the deck; its flat ends stand for the
+      // tee fittings. It meets the curved pontoon only along a line, leaving a sliver of
+      // pi rs^4 / (8 rp) uncounted (6 mL for 3-inch pipes), so the union needs no boolean operation.
+      const Vec3 bottom(x, y, z_strut_bottom), top(x, y, z_strut_top);
+      const TriangleMesh strut = hydro::MakeCylinder(bottom, top, rs, std::max(8, s.around * 3 / 4),
+                                                     Segments(s.strut_height, s.max_edge / 2));
+      g.hull_V.Append(strut);
+      parts.push_back(hydro::ThinShell(strut, v.pvc_density, s.strut_wall));
+      g.cylinders_V.push_back({bottom, top, rs, false});
+    }
+  }
+  const Vec3 deck_size(s.deck_length, s.deck_width, s.deck_thickness);
+  const Vec3 deck_centre(0, 0, z_strut_top - s.deck_thickness / 2);
+  g.hull_V.Append(hydro::MakeBox(deck_centre, deck_size, 2));
+  parts.push_back(hydro::SolidBox(v.deck_density * deck_size.prod(), deck_centre, deck_size));
+  g.mass_V = hydro::Combine(parts);
+  return g;
+}
+
+TriangleMesh BuildMeshHull(const MeshHull& m) {
+  TriangleMesh mesh = LoadMeshFile(m.path, m.path_mark);
+  // FLU -> FRD is a half turn about x.
+  const Mat3 axes = m.axes == "FLU" ? Vec3(1, -1, -1).asDiagonal().toDenseMatrix() : Mat3::Identity();
+  mesh.Transform(m.scale * axes, m.offset);
+  return mesh;
+}
+
+// The whole vessel's mass properties: structure, items, payload, or the explicit override.
+MassProperties VesselMass(const VesselSpec& v, const MassProperties& structure) {
+  std::vector<MassProperties> parts;
+  if (structure.mass > 0) parts.push_back(structure);
+  std::vector<MassItem> items = v.masses;
+  if (v.payload.mass > 0) items.push_back(v.payload);
+  for (const auto& item : items) {
+    parts.push_back(item.size.isZero() ? hydro::PointMass(item.mass, item.position)
+                                       : hydro::SolidBox(item.mass, item.position, item.size));
+  }
+  MassProperties total = hydro::Combine(parts);
+  const MassOverride& o = v.mass_override;
+  if (o.mass) total.mass = *o.mass;
+  if (o.cg) total.cg = *o.cg;
+  if (o.inertia) total.inertia_cg = o.inertia->asDiagonal();
+  return total;
+}
+
+Diagnostic AtVessel(const VesselSpec& v, const std::string& key, std::string expected, std::string found) {
+  SourceMark m = v.mark;
+  m.key_path = key;
+  return {m, std::move(expected), std::move(found), {}};
+}
+
+// The struts' wetted part at the equilibrium waterline: a strut is a slender cylinder only below it.
+std::vector<hydro::SlenderCylinder> WettedCylinders(const std::vector<hydro::SlenderCylinder>& cylinders_B,
+                                                    const hydro::Pose& eq) {
+  std::vector<hydro::SlenderCylinder> out;
+  const Eigen::RowVector3d down = eq.R_NB.row(2);
+  const auto depth = [&](const Vec3& r) { return down.dot(r) + eq.p_NB_N.z(); };
+  for (auto c : cylinders_B) {
+    const double d0 = depth(c.start), d1 = depth(c.end);
+    if (d0 <= 0 && d1 <= 0) continue;
+    if (d0 > 0 && d1 < 0) c.end = c.start + (c.end - c.start) * (d0 / (d0 - d1));
+    if (d0 < 0 && d1 > 0) c.start = c.end + (c.start - c.end) * (d1 / (d1 - d0));
+    out.push_back(c);
+  }
+  return out;
+}
+
+NaturalPeriods EstimateNaturalPeriods(const Mat6& M, const hydro::HydrostaticReport& h) {
+  // Restored DOFs k = heave, roll, pitch (2, 3, 4); free f = surge, sway, yaw (0, 1, 5).
+  const std::array<int, 3> k{2, 3, 4}, f{0, 1, 5};
+  Eigen::Matrix3d Mkk, Mkf, Mff;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      Mkk(i, j) = M(k[i], k[j]);
+      Mkf(i, j) = M(k[i], f[j]);
+      Mff(i, j) = M(f[i], f[j]);
+    }
+  }
+  const Eigen::Matrix3d reduced = Mkk - Mkf * Mff.ldlt().solve(Mkf.transpose());
+  NaturalPeriods n;
+  n.stiffness = {h.heave_stiffness_N_m, h.roll_stiffness_Nm_rad, h.pitch_stiffness_Nm_rad};
+  for (int i = 0; i < 3; ++i) {
+    n.inertia[i] = reduced(i, i);
+    n.period_s[i] = n.stiffness[i] > 0 ? 2 * std::numbers::pi * std::sqrt(n.inertia[i] / n.stiffness[i]) : 0.0;
+  }
+  return n;
+}
+
+}  // namespace
+
+VesselGeometry BuildVesselGeometry(const VesselSpec& v) {
+  VesselGeometry g;
+  if (const auto* s = std::get_if<SwathHull>(&v.hull)) {
+    g = BuildSwath(*s, v);
+  } else if (const auto* b = std::get_if<BoxHull>(&v.hull)) {
+    g.hull_V = hydro::MakeBox(Vec3(0, 0, -b->height / 2), Vec3(b->length, b->beam, b->height), b->per_edge);
+  } else if (const auto* c = std::get_if<CylinderHull>(&v.hull)) {
+    g.hull_V = hydro::MakeCylinder(Vec3::Zero(), Vec3(0, 0, -c->height), c->diameter / 2, c->around, c->along);
+  } else if (const auto* m = std::get_if<MeshHull>(&v.hull)) {
+    g.hull_V = BuildMeshHull(*m);
+  }
+  g.mass_V = VesselMass(v, g.mass_V);
+  return g;
+}
+
+std::shared_ptr<const Model> Compile(const Scenario& s) {
+  auto model = std::make_shared<Model>();
+  Model& m = *model;
+  m.scenario = s;
+  m.rho = s.environment.water_density;
+  m.g = s.environment.gravity;
+  m.dt = s.simulation.dt;
+  const VesselSpec& v = s.vessel;
+
+  std::vector<Diagnostic> problems;
+  const double steps_per_log = 1.0 / (s.output.log_rate * m.dt);
+  if (steps_per_log < 1 - 1e-9 || std::abs(steps_per_log - std::round(steps_per_log)) > 1e-6 * steps_per_log) {
+    problems.push_back({s.log_rate_mark.file.empty() ? SourceMark{s.path, 0, 0, "outputs.log_rate_hz"} : s.log_rate_mark,
+                        "a log rate whose period is a whole multiple of dt_s = " + Fmt(m.dt) + " s",
+                        Fmt(s.output.log_rate) + " Hz (" + Fmt(steps_per_log) + " steps per row)", {}});
+  }
+  m.log_every = std::max(1, static_cast<int>(std::lround(steps_per_log)));
+  m.steps = static_cast<std::int64_t>(std::llround(s.simulation.duration / m.dt));
+
+  VesselGeometry geometry = BuildVesselGeometry(v);
+  const hydro::MeshClosure closure = hydro::CheckClosure(geometry.hull_V);
+  if (!closure.closed()) {
+    problems.push_back(AtVessel(v, "vessel.hull", "a closed (watertight) hull mesh",
+                                std::to_string(closure.boundary_edges) + " open edges and " +
+                                    std::to_string(closure.nonmanifold_edges) + " non-manifold edges"));
+  }
+  const hydro::MassProperties& mv = geometry.mass_V;
+  if (mv.mass <= 0) {
+    problems.push_back(AtVessel(v, "vessel.masses", "a vessel with a positive mass (masses, or mass_properties.mass_kg)",
+                                Fmt(mv.mass) + " kg"));
+  }
+  const Eigen::SelfAdjointEigenSolver<Mat3> inertia_check(mv.inertia_cg);
+  if (mv.mass > 0 && inertia_check.eigenvalues().minCoeff() <= 0) {
+    problems.push_back(AtVessel(v, "vessel.mass_properties", "a positive definite inertia tensor",
+                                "smallest principal moment " + Fmt(inertia_check.eigenvalues().minCoeff()) + " kg m^2"));
+  }
+  if (!problems.empty()) throw InputError(problems);
+
+  m.cg_V = mv.cg;
+  m.hull_B = geometry.hull_V;
+  m.hull_B.Transform(Mat3::Identity(), -mv.cg);
+  m.mass = mv;
+  m.mass.cg = Vec3::Zero();
+  m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);
+  m.waves = std::make_shared<hydro::CalmWater>();
+
+  m.equilibrium = hydro::FindEquilibrium(m.hull_B, mv.mass, m.rho);
+  if (!m.equilibrium.floats) {
+    const double capacity = m.rho * m.equilibrium.hull_volume;
+    SourceMark at = v.payload.mass > 0 ? v.payload_mark : v.mark;
+    if (v.payload.mass <= 0) at.key_path = "vessel";
+    throw InputError({{at, "a loading the hull can float (at most " + Fmt(capacity) + " kg displaced when fully submerged)",
+                       "a vessel of " + Fmt(mv.mass) + " kg, which sinks", {}}});
+  }
+  m.hydrostatics = hydro::AnalyseHydrostatics(m.hull_B, m.equilibrium, m.rho, m.g);
+
+  m.rigid_body_mass.topLeftCorner<3, 3>() = mv.mass * Mat3::Identity();
+  m.rigid_body_mass.bottomRightCorner<3, 3>() = mv.inertia_cg;
+  std::vector<hydro::SlenderCylinder> cylinders_B = geometry.cylinders_V;
+  for (auto& c : cylinders_B) {
+    c.start -= mv.cg;
+    c.end -= mv.cg;
+  }
+  const auto wetted = WettedCylinders(cylinders_B, m.equilibrium.pose);
+  m.added_mass = hydro::StripTheoryAddedMass(wetted, m.rho);
+  for (int i = 0; i < 6; ++i) {
+    if (v.added_mass[i]) m.added_mass(i, i) = *v.added_mass[i];
+  }
+  const Mat6 total = m.rigid_body_mass + m.added_mass;
+  Eigen::LLT<Mat6> llt(total);
+  if (llt.info() != Eigen::Success) {
+    throw InputError({AtVessel(v, "vessel.added_mass", "added mass that keeps M_RB + M_A positive definite",
+                               "a matrix that is not")});
+  }
+  m.total_mass_inverse = llt.solve(Mat6::Identity());
+  m.natural = EstimateNaturalPeriods(total, m.hydrostatics);
+
+  // Damping: quadratic from cross flow on the wetted cylinders; linear from the damping ratios of the
+  // restored DOFs and the time constants of the free ones; explicit values override both.
+  const DampingSpec& ds = v.damping;
+  m.damping.quadratic = hydro::CrossFlowQuadraticDamping(wetted, m.rho, ds.drag);
+  const std::array<int, 3> restored{2, 3, 4}, free_dofs{0, 1, 5};
+  for (int i = 0; i < 3; ++i) {
+    m.damping.linear[restored[i]] =
+        hydro::LinearDampingFromRatio(ds.ratio[i], m.natural.stiffness[i], m.natural.inertia[i]);
+    m.damping.linear[free_dofs[i]] = total(free_dofs[i], free_dofs[i]) / ds.time_constant[i];
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (ds.linear[i]) m.damping.linear[i] = *ds.linear[i];
+    if (ds.quadratic[i]) m.damping.quadratic[i] = *ds.quadratic[i];
+  }
+
+  const std::string decay = s.analysis.decay;
+  if (decay == "auto") {
+    if (s.initial.heave != 0) m.decay_signal = "heave";
+    else if (s.initial.roll != 0) m.decay_signal = "roll";
+    else if (s.initial.pitch != 0) m.decay_signal = "pitch";
+  } else if (decay != "none") {
+    m.decay_signal = decay;
+  }
+  return model;
+}
+
+}  // namespace vesselsim::sim

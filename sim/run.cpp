@@ -1,0 +1,166 @@
+#include "vesselsim/sim/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "vesselsim/sim/simulator.hpp"
+
+namespace vesselsim::sim {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+std::vector<double> LogRow(const Model& m, const State& s, const StepForces& f) {
+  const Vec3 euler = hydro::EulerFromRotation(s.q_NB.toRotationMatrix());
+  const Vec6 nu = s.BodyVelocity();
+  const hydro::Wrench hydro_wrench{f.hydrostatic.force_B + f.damping.force_B, f.hydrostatic.torque_B + f.damping.torque_B};
+  return {s.t,
+          s.p_NB_N.x(), s.p_NB_N.y(), s.p_NB_N.z(),
+          s.p_NB_N.z() - m.equilibrium.pose.p_NB_N.z(),
+          euler.x() * kRadToDeg, euler.y() * kRadToDeg, euler.z() * kRadToDeg,
+          nu[0], nu[1], nu[2],
+          nu[3] * kRadToDeg, nu[4] * kRadToDeg, nu[5] * kRadToDeg,
+          hydro_wrench.force_B.x(), hydro_wrench.force_B.y(), hydro_wrench.force_B.z(),
+          hydro_wrench.torque_B.x(), hydro_wrench.torque_B.y(), hydro_wrench.torque_B.z()};
+}
+
+nlohmann::json Vector(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+const std::vector<std::string>& LogColumns() {
+  static const std::vector<std::string> columns = {
+      "t_s", "x_m", "y_m", "z_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg",
+      "u_m_s", "v_m_s", "w_m_s", "p_deg_s", "q_deg_s", "r_deg_s",
+      "fx_hydro_N", "fy_hydro_N", "fz_hydro_N", "mx_hydro_Nm", "my_hydro_Nm", "mz_hydro_Nm"};
+  return columns;
+}
+
+DecayResult AnalyseLoggedDecay(const Model& m, const CsvTable& log, const std::string& signal, int skip_cycles) {
+  const int dof = signal == "heave" ? 0 : signal == "roll" ? 1 : 2;
+  const std::string column = signal == "heave" ? "heave_m" : signal + "_deg";
+  DecayOptions o;
+  o.skip_cycles = skip_cycles;
+  o.baseline = dof == 0 ? 0.0 : (dof == 1 ? m.equilibrium.roll : m.equilibrium.pitch) * kRadToDeg;
+  o.inertia = m.natural.inertia[dof];
+  o.to_si = dof == 0 ? 1.0 : 1.0 / kRadToDeg;
+  return AnalyseDecay(log.Column(log.Find("t_s")), log.Column(log.Find(column)), o);
+}
+
+nlohmann::json DecayJson(const DecayResult& d, const std::string& signal) {
+  nlohmann::json j = {{"signal", signal},
+                      {"period_s", d.period_s},
+                      {"log_decrement", d.log_decrement},
+                      {"damping_ratio", d.damping_ratio},
+                      {"damping_ratio_paper_convention", d.damping_ratio_paper_convention},
+                      {"damped_frequency_rad_s", d.damped_frequency_rad_s},
+                      {"natural_frequency_rad_s", d.natural_frequency_rad_s},
+                      {"cycles", d.cycles},
+                      {"elapsed_s", d.elapsed_s},
+                      {"baseline", d.baseline},
+                      {"first_amplitude", d.used_peaks.front().value},
+                      {"last_amplitude", d.used_peaks.back().value}};
+  if (d.stiffness) {
+    j["stiffness"] = *d.stiffness;
+    j["damping"] = *d.damping;
+    j["critical_damping"] = *d.critical_damping;
+  }
+  if (d.p) {
+    j["pq"] = {{"p", *d.p}, {"q", *d.q}};
+    if (d.linear_damping) {
+      j["pq"]["linear_damping"] = *d.linear_damping;
+      j["pq"]["quadratic_damping"] = *d.quadratic_damping;
+    }
+  }
+  nlohmann::json peaks = nlohmann::json::array();
+  for (const auto& p : d.peaks) peaks.push_back({p.t, p.value});
+  j["peaks"] = peaks;
+  return j;
+}
+
+nlohmann::json HydrostaticsJson(const Model& m) {
+  const hydro::HydrostaticReport& h = m.hydrostatics;
+  return {{"displacement_m3", h.displacement_m3},
+          {"displacement_kg", h.displacement_kg},
+          {"draft_m", h.draft_m},
+          {"freeboard_m", h.freeboard_m},
+          {"waterplane_area_m2", h.waterplane_area_m2},
+          {"waterplane_inertia_transverse_m4", h.waterplane_inertia_transverse_m4},
+          {"waterplane_inertia_longitudinal_m4", h.waterplane_inertia_longitudinal_m4},
+          {"kb_m", h.kb_m},
+          {"kg_m", h.kg_m},
+          {"bm_transverse_m", h.bm_transverse_m},
+          {"bm_longitudinal_m", h.bm_longitudinal_m},
+          {"gm_transverse_m", h.gm_transverse_m},
+          {"gm_longitudinal_m", h.gm_longitudinal_m},
+          {"heave_stiffness_N_m", h.heave_stiffness_N_m},
+          {"roll_stiffness_Nm_rad", h.roll_stiffness_Nm_rad},
+          {"pitch_stiffness_Nm_rad", h.pitch_stiffness_Nm_rad},
+          {"reserve_buoyancy_kg", h.reserve_buoyancy_kg},
+          {"heel_deg", h.heel_deg},
+          {"trim_deg", h.trim_deg}};
+}
+
+RunResult Run(const Model& model_ref) {
+  // The simulator shares the model; a non-owning pointer keeps the caller's model alive for the run.
+  std::shared_ptr<const Model> model(&model_ref, [](const Model*) {});
+  Simulator sim(model);
+  const Model& m = *model;
+  RunResult r;
+  r.log.columns = LogColumns();
+  State s = sim.InitialState();
+  const auto start = std::chrono::steady_clock::now();
+  StepForces forces;
+  sim.Acceleration(s, &forces);
+  r.log.rows.push_back(LogRow(m, s, forces));
+  while (s.step < m.steps && s.status == RunStatus::kOk) {
+    forces = sim.Step(s);
+    if (s.status == RunStatus::kOk && s.step % m.log_every == 0) r.log.rows.push_back(LogRow(m, s, forces));
+  }
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.final_state = s;
+
+  if (!m.decay_signal.empty()) {
+    try {
+      r.decay = AnalyseLoggedDecay(m, r.log, m.decay_signal, m.scenario.analysis.skip_cycles);
+    } catch (const DecayError& e) {
+      r.decay_error = e.what();
+    }
+  }
+
+  nlohmann::json& j = r.summary;
+  j["scenario"] = m.scenario.name;
+  j["status"] = s.status == RunStatus::kOk ? "ok" : ToString(s.status);
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  j["sim_time_s"] = s.t;
+  j["wall_time_s"] = r.wall_time_s;
+  j["real_time_factor"] = r.wall_time_s > 0 ? s.t / r.wall_time_s : 0.0;
+  j["steps"] = s.step;
+  j["dt_s"] = m.dt;
+  j["seed"] = m.scenario.simulation.seed;
+  j["hull_triangles"] = m.hull_B.TriangleCount();
+  j["hydrostatics"] = HydrostaticsJson(m);
+  j["mass"] = {{"mass_kg", m.mass.mass},
+               {"cg_vessel_frame_m", Vector(m.cg_V)},
+               {"inertia_kgm2", {m.mass.inertia_cg(0, 0), m.mass.inertia_cg(1, 1), m.mass.inertia_cg(2, 2)}}};
+  nlohmann::json added = nlohmann::json::object(), linear = nlohmann::json::object(),
+                 quadratic = nlohmann::json::object();
+  for (int i = 0; i < 6; ++i) {
+    added[kDofNames[i]] = m.added_mass(i, i);
+    linear[kDofNames[i]] = m.damping.linear[i];
+    quadratic[kDofNames[i]] = m.damping.quadratic[i];
+  }
+  j["added_mass"] = added;
+  j["damping"] = {{"linear", linear}, {"quadratic", quadratic}};
+  j["analytic"] = {{"heave_period_s", m.natural.period_s[0]},
+                   {"roll_period_s", m.natural.period_s[1]},
+                   {"pitch_period_s", m.natural.period_s[2]}};
+  if (r.decay) j["decay"] = DecayJson(*r.decay, m.decay_signal);
+  if (!r.decay_error.empty()) j["decay_error"] = r.decay_error;
+  const Vec3 euler = hydro::EulerFromRotation(s.q_NB.toRotationMatrix()) * kRadToDeg;
+  j["final"] = {{"t_s", s.t}, {"position_m", Vector(s.p_NB_N)}, {"euler_deg", Vector(euler)}};
+  return r;
+}
+
+}  // namespace vesselsim::sim

@@ -1,0 +1,105 @@
+#include "vesselsim/sim/simulator.hpp"
+
+#include <cmath>
+
+namespace vesselsim::sim {
+
+using hydro::Skew;
+using hydro::Vec3;
+
+const char* ToString(RunStatus s) {
+  switch (s) {
+    case RunStatus::kOk: return "ok";
+    case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kCapsized: return "capsized";
+    case RunStatus::kSank: return "sank";
+  }
+  return "unknown";
+}
+
+Vec6 State::BodyVelocity() const {
+  const Mat3 R = q_NB.toRotationMatrix();
+  Vec6 nu;
+  nu << R.transpose() * v_NB_N, R.transpose() * w_NB_N;
+  return nu;
+}
+
+Simulator::Simulator(std::shared_ptr<const Model> model)
+    : model_(std::move(model)),
+      body_(model_->mass.mass, model_->mass.inertia_cg.diagonal(), model_->hull_B) {}
+
+State Simulator::InitialState() const {
+  const Model& m = *model_;
+  const InitialSpec& init = m.scenario.initial;
+  State s;
+  const hydro::Equilibrium& eq = m.equilibrium;
+  s.p_NB_N = eq.pose.p_NB_N + Vec3(0, 0, init.heave);
+  s.q_NB = Eigen::Quaterniond(
+      hydro::RotationFromEuler(eq.roll + init.roll, eq.pitch + init.pitch, init.heading));
+  return s;
+}
+
+Vec6 Simulator::Acceleration(const State& state, StepForces* forces) const {
+  const Model& m = *model_;
+  const hydro::Pose pose = state.pose();
+  const Vec6 nu = state.BodyVelocity();
+  StepForces f;
+  f.hydrostatic = m.pressure->Hydrostatic(pose, m.rho * m.g, *m.waves, state.t);
+  f.damping = m.damping.Force(nu);
+  f.gravity.force_B = pose.R_NB.transpose() * Vec3(0, 0, m.mass.mass * m.g);
+  const Vec3 v = nu.head<3>(), w = nu.tail<3>();
+  Vec6 coriolis;
+  coriolis << m.mass.mass * w.cross(v), w.cross(m.mass.inertia_cg * w);
+  const Vec6 Anu = m.added_mass * nu;
+  const Vec3 a1 = Anu.head<3>(), a2 = Anu.tail<3>();
+  Vec6 coriolis_added;  // C_A(nu) nu = [-a1 x w; -a1 x v - a2 x w]
+  coriolis_added << -a1.cross(w), -a1.cross(v) - a2.cross(w);
+  const Vec6 tau = f.hydrostatic.AsVector() + f.damping.AsVector() + f.gravity.AsVector();
+  if (forces) *forces = f;
+  return m.total_mass_inverse * (tau - coriolis - coriolis_added);
+}
+
+StepForces Simulator::Step(State& state) {
+  const Model& m = *model_;
+  StepForces forces;
+  const Vec6 nu_dot = Acceleration(state, &forces);
+  const Mat3 R = state.q_NB.toRotationMatrix();
+  const Vec6 nu = state.BodyVelocity();
+  // World-frame force and torque that give Bullet's body (mass m, principal inertia I_b) the
+  // acceleration solved above: m R (v_dot + w x v) and R I_b w_dot.
+  const Vec3 force_N = m.mass.mass * R * (nu_dot.head<3>() + nu.tail<3>().cross(nu.head<3>()));
+  const Vec3 torque_N = R * body_.inertia().cwiseProduct(nu_dot.tail<3>());
+  State next = state;
+  body_.Step(next, force_N, torque_N, m.dt);
+  next.step = state.step + 1;
+  next.t = static_cast<double>(next.step) * m.dt;
+  if (!next.p_NB_N.allFinite() || !next.q_NB.coeffs().allFinite() || !next.v_NB_N.allFinite() ||
+      !next.w_NB_N.allFinite()) {
+    state.status = RunStatus::kDiverged;
+    state.reason = "non-finite state at t = " + std::to_string(next.t) + " s";
+    return forces;
+  }
+  const Mat3 Rn = next.q_NB.toRotationMatrix();
+  if (Rn(2, 2) <= 0) {  // body z no longer points below the horizon: heel or trim past 90 degrees
+    state.status = RunStatus::kCapsized;
+    state.reason = "capsized at t = " + std::to_string(next.t) + " s (heel or trim past 90 deg)";
+    return forces;
+  }
+  const auto [top, bottom] = hydro::VerticalExtent(m.hull_B, next.pose());
+  if (top > bottom - top) {
+    state.status = RunStatus::kSank;
+    state.reason = "sank at t = " + std::to_string(next.t) + " s (hull more than its own height under water)";
+    return forces;
+  }
+  state = next;
+  return forces;
+}
+
+double MechanicalEnergy(const Model& m, const State& state) {
+  const Vec6 nu = state.BodyVelocity();
+  const double kinetic = 0.5 * nu.dot((m.rigid_body_mass + m.added_mass) * nu);
+  const hydro::SubmergedGeometry sub = hydro::AnalyseSubmerged(m.hull_B, state.pose());
+  return kinetic - m.mass.mass * m.g * state.p_NB_N.z() + m.rho * m.g * sub.depth_moment;
+}
+
+}  // namespace vesselsim::sim
