@@ -1,1 +1,4 @@
-
+# Google Benchmark programs: speed is measured here, never asserted in tests.
+add_executable(vesselsim_bench_decay decay_run_bench.cpp)
+target_link_libraries(vesselsim_bench_decay PRIVATE vesselsim_sim benchmark::benchmark vesselsim_warnings)
+target_compile_definitions(vesselsim_bench_decay PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

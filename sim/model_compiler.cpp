@@ -45,7 +45,7 @@ VesselGeometry BuildSwath(const SwathHull& s, const VesselSpec& v) {
       // pi rs^4 / (8 rp) uncounted (6 mL for 3-inch pipes), so the union needs no boolean operation.
       const Vec3 bottom(x, y, z_strut_bottom), top(x, y, z_strut_top);
       const TriangleMesh strut = hydro::MakeCylinder(bottom, top, rs, std::max(8, s.around * 3 / 4),
-                                                     Segments(s.strut_height, s.max_edge / 2));
+                                                     Segments(s.strut_height, s.max_edge));
       g.hull_V.Append(strut);
       parts.push_back(hydro::ThinShell(strut, v.pvc_density, s.strut_wall));
       g.cylinders_V.push_back({bottom, top, rs, false});
@@ -186,6 +186,7 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
   m.cg_V = mv.cg;
   m.hull_B = geometry.hull_V;
   m.hull_B.Transform(Mat3::Identity(), -mv.cg);
+  for (const auto& p : m.hull_B.vertices) m.hull_radius = std::max(m.hull_radius, p.norm());
   m.mass = mv;
   m.mass.cg = Vec3::Zero();
   m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);

@@ -85,10 +85,9 @@ StepForces Simulator::Step(State& state) {
     state.reason = "capsized at t = " + std::to_string(next.t) + " s (heel or trim past 90 deg)";
     return forces;
   }
-  const auto [top, bottom] = hydro::VerticalExtent(m.hull_B, next.pose());
-  if (top > bottom - top) {
+  if (next.p_NB_N.z() > 2 * m.hull_radius) {  // every hull point is then a hull size under water
     state.status = RunStatus::kSank;
-    state.reason = "sank at t = " + std::to_string(next.t) + " s (hull more than its own height under water)";
+    state.reason = "sank at t = " + std::to_string(next.t) + " s (the whole hull far under water)";
     return forces;
   }
   state = next;

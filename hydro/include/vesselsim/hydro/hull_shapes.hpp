@@ -6,8 +6,9 @@ namespace vesselsim::hydro {
 
 // A right circular cylinder with flat end caps, from `start` to `end`. `around` facets round the
 // circumference and `along` rings of facets along the axis (more rings give the free-surface clip
-// more vertices where the cylinder pierces the water). The facets are inscribed, so the mesh volume
-// is (around / 2pi) sin(2pi / around) of the true cylinder: 0.6 % short at 32 facets.
+// more vertices along it). The polygon's corners sit at radius * sqrt(2 pi / (around sin(2 pi / around)))
+// so that its area, and so the mesh's volume and waterplane area, equal the true cylinder's; an
+// inscribed polygon would be 0.6 % short at 32 facets.
 TriangleMesh MakeCylinder(const Vec3& start, const Vec3& end, double radius, int around, int along);
 
 // An axis-aligned box centred on `center` with edge lengths `size`, each face split into

@@ -33,6 +33,7 @@ struct NaturalPeriods {
 struct Model {
   Scenario scenario;                   // the spec it was compiled from
   hydro::TriangleMesh hull_B;          // [m] hull surface, body frame (origin at the CG)
+  double hull_radius = 0;              // [m] largest distance of a hull vertex from the CG
   Vec3 cg_V = Vec3::Zero();            // [m] CG in the vessel frame
   hydro::MassProperties mass;          // body frame: cg = 0
   std::shared_ptr<const hydro::HullPressureIntegrator> pressure;

@@ -1,0 +1,68 @@
+// Real-time factor of the default SWATH roll decay with the hydrostatics evaluated every step, at
+// 500 Hz and 1000 Hz (issue 2's target: 400x real time at 500 Hz on one core), and the cost of one
+// pressure integration per hull triangle, against the clip-every-triangle reference.
+#include <benchmark/benchmark.h>
+
+#include "vesselsim/sim/model.hpp"
+#include "vesselsim/sim/simulator.hpp"
+
+namespace {
+
+using namespace vesselsim;
+
+std::shared_ptr<const sim::Model> DefaultDecay(double dt) {
+  sim::Scenario s = sim::LoadScenario(VESSELSIM_SOURCE_DIR "/scenarios/swath_roll_decay.yaml");
+  s.simulation.dt = dt;
+  s.output.log_rate = 1.0 / dt;
+  return sim::Compile(s);
+}
+
+void BM_DecayStep(benchmark::State& bench, double rate_hz) {
+  const auto model = DefaultDecay(1.0 / rate_hz);
+  sim::Simulator simulator(model);
+  const sim::State start = simulator.InitialState();
+  sim::State s = start;
+  std::int64_t steps = 0;
+  for (auto _ : bench) {
+    simulator.Step(s);
+    if (s.t > 30.0) s = start;  // stay inside the decay, where the waterline moves
+    ++steps;
+  }
+  const double sim_seconds = static_cast<double>(steps) * model->dt;
+  bench.counters["real_time_factor"] = benchmark::Counter(sim_seconds, benchmark::Counter::kIsRate);
+  bench.counters["triangles"] = static_cast<double>(model->hull_B.TriangleCount());
+  bench.counters["ns_per_triangle_step"] = benchmark::Counter(
+      static_cast<double>(steps) * static_cast<double>(model->hull_B.TriangleCount()) / 1e9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_DecayStep, 500Hz, 500.0)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_DecayStep, 1000Hz, 1000.0)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
+// One pressure integration at a heeled pose, fast path and reference.
+void BM_Pressure(benchmark::State& bench, bool reference) {
+  const auto model = DefaultDecay(0.002);
+  sim::Simulator simulator(model);
+  const hydro::Pose pose = simulator.InitialState().pose();
+  const hydro::CalmWater calm;
+  hydro::PressureStats stats;
+  for (auto _ : bench) {
+    const hydro::Wrench w = reference ? model->pressure->HydrostaticReference(pose, 9810.0, calm, 0.0)
+                                      : model->pressure->Hydrostatic(pose, 9810.0, calm, 0.0, &stats);
+    benchmark::DoNotOptimize(w);
+  }
+  bench.counters["ns_per_triangle"] = benchmark::Counter(
+      static_cast<double>(bench.iterations()) * static_cast<double>(model->hull_B.TriangleCount()) / 1e9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  if (!reference) {
+    bench.counters["clipped_clusters"] = static_cast<double>(stats.clipped_clusters);
+    bench.counters["clipped_triangles"] = static_cast<double>(stats.clipped_triangles);
+    bench.counters["wet_clusters"] = static_cast<double>(stats.wet_clusters);
+    bench.counters["dry_clusters"] = static_cast<double>(stats.dry_clusters);
+  }
+}
+BENCHMARK_CAPTURE(BM_Pressure, clustered, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Pressure, reference, true)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
