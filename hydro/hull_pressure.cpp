@@ -134,8 +134,8 @@ void HullPressureIntegrator::AddTriangle(const Triangle& tri, const std::array<d
   const double s1 = d[ia] / (d[ia] - d[ib]), s2 = d[ia] / (d[ia] - d[ic]);
   const Vec3& a = tri.r[ia];
   const Vec3 S_corner = (s1 * s2) * tri.S;
-  // arm of the corner: d_a a + d_a (a + p + q) = d_a (3a + s1 (b - a) + s2 (c - a))
-  const Vec3 arm_corner = d[ia] * (3.0 * a + s1 * (tri.r[ib] - a) + s2 * (tri.r[ic] - a));
+  // arm of the corner: d_a a + d_a (a + p + q) = d_a (4a + s1 (b - a) + s2 (c - a))
+  const Vec3 arm_corner = d[ia] * (4.0 * a + s1 * (tri.r[ib] - a) + s2 * (tri.r[ic] - a));
   const Vec3 force_corner = S_corner * d[ia];
   const Vec3 torque_corner = arm_corner.cross(S_corner);
   if (lone_wet) {

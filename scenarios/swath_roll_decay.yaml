@@ -1,7 +1,7 @@
-# Roll free decay of the paper's SWATH with half its payload: released at rest heeled 10 degrees in
-# calm fresh water, as in the paper's side-to-side tests (its Fig. 8-10, Tables 1-2).
+# roll free decay of the paper's SWATH with 2.5 kg payload (half load): released at rest from
+# roll 10 deg in calm fresh water, as in the paper's free-decay tests (its Tables 1-2, Fig. 8-10).
 name: swath_roll_decay
-description: Roll free decay of the default SWATH, 2.5 kg payload, 10 deg initial heel.
+description: roll free decay of the default SWATH, 2.5 kg payload, initial roll 10 deg.
 vessel:
   from: ../assets/vessels/paper_swath.yaml
   payload: {mass_kg: 2.5, position_m: [0.0, 0.0, -0.517], size_m: [0.25, 0.25, 0.10]}
@@ -16,3 +16,5 @@ simulation:
   seed: 1
 outputs:
   log_rate_hz: 100
+analysis:
+  decay: roll

@@ -39,7 +39,9 @@ BulletBody& BulletBody::operator=(BulletBody&&) noexcept = default;
 
 void BulletBody::Step(State& state, const hydro::Vec3& force_N, const hydro::Vec3& torque_N, double dt) {
   const Eigen::Quaterniond& q = state.q_NB;
-  body_->setWorldTransform(btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), ToBullet(state.p_NB_N)));
+  // setCenterOfMassTransform, not setWorldTransform: it also refreshes the world inertia tensor and
+  // the interpolation transforms, so nothing of a previous step survives in Bullet.
+  body_->setCenterOfMassTransform(btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), ToBullet(state.p_NB_N)));
   body_->setLinearVelocity(ToBullet(state.v_NB_N));
   body_->setAngularVelocity(ToBullet(state.w_NB_N));
   body_->clearForces();

@@ -86,6 +86,26 @@ double EstimateBaseline(const std::vector<double>& t, const std::vector<double>&
 
 }  // namespace
 
+DecayResult DecayFromPeaks(int cycles, double first, double last, double elapsed_s, std::optional<double> inertia) {
+  DecayResult r;
+  r.cycles = cycles;
+  r.elapsed_s = elapsed_s;
+  r.period_s = elapsed_s / cycles;
+  r.log_decrement = std::log(first / last) / cycles;
+  const double d = r.log_decrement;
+  r.damping_ratio = d / std::sqrt(kTwoPi * kTwoPi + d * d);
+  r.damping_ratio_paper_convention = d / (2 * kTwoPi);
+  r.damped_frequency_rad_s = kTwoPi / r.period_s;
+  r.natural_frequency_rad_s = r.damped_frequency_rad_s / std::sqrt(1 - r.damping_ratio * r.damping_ratio);
+  if (inertia) {
+    const double m = *inertia;
+    r.stiffness = m * r.natural_frequency_rad_s * r.natural_frequency_rad_s;
+    r.critical_damping = 2 * std::sqrt(*r.stiffness * m);
+    r.damping = r.damping_ratio * *r.critical_damping;
+  }
+  return r;
+}
+
 DecayResult AnalyseDecay(const std::vector<double>& t, const std::vector<double>& x, const DecayOptions& options) {
   if (t.size() != x.size() || t.size() < 5) throw DecayError("a decay record needs at least 5 samples");
   DecayResult r;
@@ -110,28 +130,22 @@ DecayResult AnalyseDecay(const std::vector<double>& t, const std::vector<double>
   r.used_peaks.assign(same.begin() + static_cast<std::ptrdiff_t>(skip), same.end());
   const DecayPeak& first = r.used_peaks.front();
   const DecayPeak& last = r.used_peaks.back();
-  r.cycles = static_cast<int>(r.used_peaks.size()) - 1;
-  r.elapsed_s = last.t - first.t;
-  // Period from the zero crossings inside the analysed span (half a period apart); from the peaks
-  // when there are too few crossings.
+  const int cycles = static_cast<int>(r.used_peaks.size()) - 1;
+  // The period from the zero crossings inside the analysed span (half a period apart) is more
+  // precise than from the peaks, where the signal is flat; the peaks serve when there are too few.
   std::vector<double> inside;
   for (double c : e.crossings) {
     if (c > first.t && c < last.t) inside.push_back(c);
   }
-  r.period_s = inside.size() >= 2 ? 2 * (inside.back() - inside.front()) / static_cast<double>(inside.size() - 1)
-                                  : r.elapsed_s / r.cycles;
-  r.log_decrement = std::log(first.value / last.value) / r.cycles;
-  const double d = r.log_decrement;
-  r.damping_ratio = d / std::sqrt(kTwoPi * kTwoPi + d * d);
-  r.damping_ratio_paper_convention = d / (2 * kTwoPi);
-  r.damped_frequency_rad_s = kTwoPi / r.period_s;
-  r.natural_frequency_rad_s = r.damped_frequency_rad_s / std::sqrt(1 - r.damping_ratio * r.damping_ratio);
-  if (options.inertia) {
-    const double m = *options.inertia;
-    r.stiffness = m * r.natural_frequency_rad_s * r.natural_frequency_rad_s;
-    r.critical_damping = 2 * std::sqrt(*r.stiffness * m);
-    r.damping = r.damping_ratio * *r.critical_damping;
-  }
+  const double span = inside.size() >= 2 ? cycles * 2 * (inside.back() - inside.front()) /
+                                                static_cast<double>(inside.size() - 1)
+                                          : last.t - first.t;
+  DecayResult figures = DecayFromPeaks(cycles, first.value, last.value, span, options.inertia);
+  figures.elapsed_s = last.t - first.t;
+  figures.baseline = r.baseline;
+  figures.peaks = std::move(r.peaks);
+  figures.used_peaks = std::move(r.used_peaks);
+  r = std::move(figures);
   if (r.cycles >= 2) {
     // Least squares zeta_i = p + q xbar_i over the cycles.
     double sx = 0, sy = 0, sxx = 0, sxy = 0;

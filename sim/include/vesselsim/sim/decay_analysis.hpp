@@ -46,6 +46,11 @@ struct DecayResult {
   std::optional<double> linear_damping, quadratic_damping;  // B1, B2 (SI), with the inertia
 };
 
+// The figures that follow from n cycles between same-sign peaks `first` and `last`, `elapsed_s` apart
+// (a Table 1 row of the paper): fills cycles, elapsed, period, log decrement, both damping ratios,
+// frequencies and, with the inertia, stiffness and damping.
+DecayResult DecayFromPeaks(int cycles, double first, double last, double elapsed_s, std::optional<double> inertia);
+
 class DecayError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

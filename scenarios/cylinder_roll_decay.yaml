@@ -1,0 +1,15 @@
+# Reference case: roll free decay of a vertical cylinder (spar) of 1 m diameter and 1 m height,
+# floating at 0.5 m draft with its CG 0.2 m above the keel: T = 2 pi sqrt((Ixx + A44) / (rho g V GM)), BM = a^2 / (4 T).
+name: cylinder_roll_decay
+description: Vertical cylinder roll decay, textbook reference.
+vessel:
+  name: spar
+  hull: {type: cylinder, diameter_m: 1.0, height_m: 1.0, around: 48, along: 12}
+  mass_properties: {mass_kg: 392.69908169872417, cg_m: [0.0, 0.0, -0.2], inertia_kgm2: [30.0, 30.0, 50.0]}
+  added_mass: {heave_kg: 80.0, roll_kgm2: 8.0, pitch_kgm2: 8.0}
+  damping:
+    ratio: {heave: 0.02, roll: 0.02, pitch: 0.02}
+initial:
+  roll_deg: 2
+simulation: {dt_s: 0.002, duration_s: 20, seed: 1}
+outputs: {log_rate_hz: 100}

@@ -1,0 +1,151 @@
+// The command line as a user meets it: exit codes, files written or not, JSON keys of the contract.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "sim/scenario_fixtures.hpp"
+
+namespace vesselsim::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result Cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "vesselsim");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = RunCli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("vesselsim_cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string WriteFile(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+nlohmann::json ReadJson(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+TEST(Cli, RunWritesTheLogAndASummaryWithTheContractKeys) {
+  const fs::path dir = TempDir("run");
+  const Result r = Cli({"run", testing::SourcePath("scenarios/swath_roll_decay.yaml"), "-o", (dir / "out").string(),
+                        "--duration", "20"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("real time"), std::string::npos);
+  EXPECT_NE(r.out.find((dir / "out" / "summary.json").string()), std::string::npos);
+  const nlohmann::json s = ReadJson(dir / "out" / "summary.json");
+  for (const char* key : {"status", "sim_time_s", "wall_time_s", "real_time_factor", "steps", "hull_triangles",
+                          "hydrostatics", "decay"}) {
+    EXPECT_TRUE(s.contains(key)) << key;
+  }
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_NEAR(s["sim_time_s"].get<double>(), 20.0, 1e-9);
+  EXPECT_EQ(s["steps"], 10000);
+  for (const char* key : {"displacement_m3", "draft_m", "waterplane_area_m2", "gm_transverse_m", "gm_longitudinal_m"}) {
+    EXPECT_TRUE(s["hydrostatics"].contains(key)) << key;
+  }
+  for (const char* key : {"signal", "period_s", "log_decrement", "damping_ratio", "damped_frequency_rad_s",
+                          "natural_frequency_rad_s"}) {
+    EXPECT_TRUE(s["decay"].contains(key)) << key;
+  }
+  EXPECT_EQ(s["decay"]["signal"], "roll");
+  std::ifstream log(dir / "out" / "log.csv");
+  std::string header;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("t_s,x_m,y_m,z_m,heave_m,roll_deg,pitch_deg,yaw_deg,u_m_s", 0), 0u);
+  // No temporary file is left beside the outputs.
+  for (const auto& e : fs::directory_iterator(dir / "out")) EXPECT_NE(e.path().filename().string()[0], '.');
+}
+
+TEST(Cli, DecayOfTheRunLogReproducesTheSummary) {
+  const fs::path dir = TempDir("decay");
+  ASSERT_EQ(Cli({"run", testing::SourcePath("scenarios/swath_heave_decay.yaml"), "-o", dir.string(), "-q"}).code, 0);
+  const Result r = Cli({"decay", (dir / "log.csv").string(), "--signal", "heave", "--baseline", "0", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json d = nlohmann::json::parse(r.out);
+  const nlohmann::json s = ReadJson(dir / "summary.json");
+  EXPECT_EQ(d["signal"], "heave_m");
+  EXPECT_NEAR(d["period_s"].get<double>(), s["decay"]["period_s"].get<double>(), 1e-9);
+  EXPECT_NEAR(d["damping_ratio"].get<double>(), s["decay"]["damping_ratio"].get<double>(), 1e-9);
+  // A column that is not there: bad input, exit 2, the known columns listed.
+  const Result bad = Cli({"decay", (dir / "log.csv").string(), "--signal", "sway"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("roll_deg"), std::string::npos);
+}
+
+TEST(Cli, BadScenarioExitsWith2AndWritesNothing) {
+  const fs::path dir = TempDir("bad");
+  const std::string yaml = testing::BoxScenario("{heave_m: 0.02}");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"syntax", "name: [x\n"},
+      {"type", std::string(yaml).replace(yaml.find("beam_m: 1.0"), 11, "beam_m: wide")},
+      {"unknown", std::string(yaml).replace(yaml.find("beam_m"), 6, "baem_m")},
+      {"missing", std::string(yaml).replace(yaml.find(" beam_m: 1.0,"), 13, "")},
+      {"negative", std::string(yaml).replace(yaml.find("height_m: 0.6"), 13, "height_m: -1")},
+      {"zero_mass", std::string(yaml).replace(yaml.find("mass_kg: 500.0"), 14, "mass_kg: 0")},
+      {"sinks", std::string(yaml).replace(yaml.find("mass_kg: 500.0"), 14, "mass_kg: 5000")},
+      {"mesh", "vessel:\n  hull: {type: mesh, file: missing.obj}\n"},
+  };
+  for (const auto& [name, text] : cases) {
+    const std::string file = WriteFile(dir / (name + ".yaml"), text);
+    const fs::path out = dir / ("out_" + name);
+    const Result r = Cli({"run", file, "-o", out.string()});
+    EXPECT_EQ(r.code, 2) << name << ": " << r.err;
+    EXPECT_NE(r.err.find(file + ":"), std::string::npos) << name << ": " << r.err;
+    EXPECT_NE(r.err.find("expected"), std::string::npos) << name;
+    EXPECT_FALSE(fs::exists(out)) << name;
+    EXPECT_EQ(Cli({"validate", file}).code, 2) << name;
+  }
+}
+
+TEST(Cli, ValidateAcceptsAShippedScenarioAndPrintsItsHydrostatics) {
+  const Result r = Cli({"validate", testing::SourcePath("scenarios/swath_roll_decay_full.yaml")});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("valid"), std::string::npos);
+  EXPECT_NE(r.out.find("GM_T"), std::string::npos);
+  const Result j = Cli({"hydrostatics", testing::SourcePath("scenarios/box_heave_decay.yaml"), "--json"});
+  ASSERT_EQ(j.code, 0);
+  EXPECT_NEAR(nlohmann::json::parse(j.out)["draft_m"].get<double>(), 0.25, 1e-9);
+}
+
+TEST(Cli, ACapsizeEndsWithExit3AndTheMeasuredPartWritten) {
+  const fs::path dir = TempDir("capsize");
+  std::string yaml = testing::BoxScenario("{roll_deg: 5}", 0.002, 30);
+  yaml.replace(yaml.find("cg_m: [0.0, 0.0, -0.1]"), 22, "cg_m: [0.0, 0.0, -0.9]");
+  const Result r = Cli({"run", WriteFile(dir / "tender.yaml", yaml), "-o", (dir / "out").string(), "-q"});
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("capsized"), std::string::npos);
+  EXPECT_EQ(ReadJson(dir / "out" / "summary.json")["status"], "capsized");
+  EXPECT_TRUE(fs::exists(dir / "out" / "log.csv"));
+}
+
+TEST(Cli, UsageErrorsExitWith2) {
+  EXPECT_EQ(Cli({}).code, 2);
+  EXPECT_EQ(Cli({"run"}).code, 2);
+  EXPECT_EQ(Cli({"fly", "x"}).code, 2);
+  EXPECT_EQ(Cli({"run", testing::SourcePath("scenarios/swath_roll_decay.yaml"), "--dt", "-1"}).code, 2);
+  EXPECT_EQ(Cli({"--help"}).code, 0);
+}
+
+}  // namespace
+}  // namespace vesselsim::app

@@ -1,0 +1,75 @@
+// Compiling scenarios: the default SWATH's mass and hydrostatics, and textbook reference hulls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/scenario_fixtures.hpp"
+#include "vesselsim/sim/model.hpp"
+
+namespace vesselsim::sim {
+namespace {
+
+using testing::BoxScenario;
+using testing::SwathScenario;
+
+std::shared_ptr<const Model> CompileText(const std::string& yaml) { return Compile(LoadScenarioFromString(yaml, "t.yaml")); }
+
+TEST(ModelCompiler, DefaultSwathHasPositiveGmOverItsWholePayloadRange) {
+  for (double payload : {0.0, 1.0, 2.5, 4.0, 5.0}) {
+    const auto m = CompileText(SwathScenario("{roll_deg: 1}", payload));
+    EXPECT_GT(m->hydrostatics.gm_transverse_m, 0.03) << payload;
+    EXPECT_GT(m->hydrostatics.gm_longitudinal_m, 0.03) << payload;
+    // A SWATH: the pontoons stay under, the struts pierce the surface, the deck stays dry.
+    EXPECT_GT(m->hydrostatics.draft_m, 0.1071) << payload;
+    EXPECT_GT(m->hydrostatics.freeboard_m, 0.1) << payload;
+    EXPECT_NEAR(m->hydrostatics.heel_deg, 0.0, 1e-6);
+    EXPECT_NEAR(m->hydrostatics.trim_deg, 0.0, 1e-6);
+  }
+}
+
+TEST(ModelCompiler, SwathMeshIsClosedAndLargeEnoughForTheBenchmark) {
+  const auto m = CompileText(SwathScenario("{roll_deg: 1}"));
+  EXPECT_TRUE(hydro::CheckClosure(m->hull_B).closed());
+  EXPECT_GE(m->hull_B.TriangleCount(), 2000u);
+  // The mesh is shifted so that its origin is the CG.
+  EXPECT_NEAR(m->mass.cg.norm(), 0.0, 1e-15);
+  EXPECT_LT(m->cg_V.z(), 0.0);  // above the keel
+}
+
+TEST(ModelCompiler, SwathMassAddsUpFromItsParts) {
+  // Structure: two 4-inch SDR 35 pontoons and four struts as PVC shells (with their end caps),
+  // the plywood deck; items: 4.3 kg ballast, 4 x 0.73 kg thrusters, 2.2 + 1.0 + 0.3 kg on board.
+  const auto m = CompileText(SwathScenario("{roll_deg: 1}", 0.0));
+  const double r = 0.1071 / 2, t = 0.00306, pvc = 1400;
+  const double pipe = pvc * t * (2 * std::numbers::pi * r * 1.0 + 2 * std::numbers::pi * r * r);
+  const double strut = pvc * t * (2 * std::numbers::pi * r * 0.35 + 2 * std::numbers::pi * r * r);
+  const double deck = 600 * 0.6 * 0.9 * 0.009;
+  const double items = 4.3 + 4 * 0.73 + 2.2 + 1.0 + 0.3;
+  // The equal-area facets (hull_shapes.hpp) make the faceted pipe walls 0.16 % larger than the
+  // round ones at 32 facets: 0.01 kg here.
+  EXPECT_NEAR(m->mass.mass, 2 * pipe + 4 * strut + deck + items, 0.02);
+}
+
+TEST(ModelCompiler, SwathAddedMassIsOfTheOrderOfItsMassAndSymmetric) {
+  const auto m = CompileText(SwathScenario("{roll_deg: 1}", 0.0));
+  const Mat6& A = m->added_mass;
+  EXPECT_GT(A(2, 2), 0.5 * m->mass.mass);  // heave: two pontoons, Ca = 1
+  EXPECT_GT(A(1, 1), 0.5 * m->mass.mass);
+  EXPECT_LT(A(0, 0), 0.3 * m->mass.mass);  // surge: slender bodies end-on
+  EXPECT_NEAR((A - A.transpose()).norm(), 0.0, 1e-9);
+  // Pontoons below the CG couple sway and roll.
+  EXPECT_GT(std::abs(A(1, 3)), 0.1);
+}
+
+TEST(ModelCompiler, BoxNaturalPeriodsFollowTheTextbook) {
+  // Heave T = 2 pi sqrt((m + A33) / (rho g L B)); roll T = 2 pi sqrt((Ixx + A44) / (rho g V GM)).
+  const auto m = CompileText(BoxScenario("{heave_m: 0.01}"));
+  const double g = 9.81, rho = 1000, V = 0.5, gm = 0.125 + 1.0 / (12 * 0.25) - 0.1;
+  EXPECT_NEAR(m->natural.period_s[0], 2 * std::numbers::pi * std::sqrt(700.0 / (rho * g * 2.0)), 1e-9);
+  EXPECT_NEAR(m->natural.period_s[1], 2 * std::numbers::pi * std::sqrt(50.0 / (rho * g * V * gm)), 1e-9);
+  EXPECT_EQ(m->decay_signal, "heave");
+}
+
+}  // namespace
+}  // namespace vesselsim::sim
