@@ -95,8 +95,8 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedDecay, ::testing::Values(
     Pinned{"swath_roll_decay.yaml", 3.5352, 0.03876},
     Pinned{"swath_roll_decay_empty.yaml", 2.8636, 0.03353},
     Pinned{"swath_roll_decay_full.yaml", 4.4062, 0.04330}),
-    [](const ::testing::TestParamInfo<Pinned>& info) {
-      std::string name = info.param.file;
+    [](const ::testing::TestParamInfo<Pinned>& param_info) {
+      std::string name = param_info.param.file;
       return name.substr(0, name.find('.'));
     });
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "sim/scenario_fixtures.hpp"
@@ -69,6 +70,61 @@ TEST(ModelCompiler, BoxNaturalPeriodsFollowTheTextbook) {
   EXPECT_NEAR(m->natural.period_s[0], 2 * std::numbers::pi * std::sqrt(700.0 / (rho * g * 2.0)), 1e-9);
   EXPECT_NEAR(m->natural.period_s[1], 2 * std::numbers::pi * std::sqrt(50.0 / (rho * g * V * gm)), 1e-9);
   EXPECT_EQ(m->decay_signal, "heave");
+}
+
+}  // namespace
+}  // namespace vesselsim::sim
+
+namespace vesselsim::sim {
+namespace {
+
+std::string MeshBoxScenario(const std::string& file) {
+  return "vessel:\n  hull: {type: mesh, file: " + file + ", axes: FLU}\n"
+         "  mass_properties: {mass_kg: 500.0, cg_m: [0.0, 0.0, -0.1], inertia_kgm2: [40.0, 150.0, 180.0]}\n"
+         "initial: {heave_m: 0.01}\n";
+}
+
+TEST(ModelCompiler, MeshFileHullMatchesTheParametricBox) {
+  const auto mesh = CompileText(MeshBoxScenario(testing::SourcePath("assets/meshes/reference_box.obj")));
+  const auto box = CompileText(testing::BoxScenario("{heave_m: 0.01}"));
+  EXPECT_NEAR(mesh->hydrostatics.draft_m, 0.25, 1e-9);
+  EXPECT_NEAR(mesh->hydrostatics.gm_transverse_m, box->hydrostatics.gm_transverse_m, 1e-9);
+  EXPECT_NEAR(mesh->hydrostatics.waterplane_area_m2, 2.0, 1e-12);
+}
+
+TEST(ModelCompiler, StlWithoutSharedVerticesIsJoinedAndClosed) {
+  // STL stores every triangle's corners separately; the loader joins coincident ones.
+  const auto box = CompileText(MeshBoxScenario(testing::SourcePath("assets/meshes/reference_box.obj")));
+  const std::string path = ::testing::TempDir() + "vesselsim_box.stl";
+  {
+    std::ofstream out(path);
+    out << "solid box\n";
+    // Back to the file's FLU axes (a half turn about x), keel at z = 0.
+    for (const auto& t : box->hull_B.triangles) {
+      out << " facet normal 0 0 0\n  outer loop\n";
+      for (int k : t) {
+        const Vec3 v = box->hull_B.vertices[k] + box->cg_V;
+        out << "   vertex " << v.x() << " " << -v.y() << " " << -v.z() << "\n";
+      }
+      out << "  endloop\n endfacet\n";
+    }
+    out << "endsolid box\n";
+  }
+  const auto stl = CompileText(MeshBoxScenario(path));
+  EXPECT_TRUE(hydro::CheckClosure(stl->hull_B).closed());
+  EXPECT_NEAR(stl->hydrostatics.draft_m, 0.25, 1e-6);
+}
+
+TEST(ModelCompiler, AnOpenMeshIsBadInput) {
+  const std::string path = ::testing::TempDir() + "vesselsim_open.obj";
+  std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\n";  // one face missing
+  try {
+    CompileText(MeshBoxScenario(path));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("closed (watertight)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("3 open edges"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
