@@ -40,6 +40,15 @@ MeshClosure CheckClosure(const TriangleMesh& mesh) {
   return closure;
 }
 
+namespace {
+// a a^T + b b^T + c c^T + (a + b + c)(a + b + c)^T: the second moment of a triangle is A/12 of it,
+// and of the tetrahedron (0, a, b, c) V/20 of it.
+Mat3 CornerMoments(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 sum = a + b + c;
+  return a * a.transpose() + b * b.transpose() + c * c.transpose() + sum * sum.transpose();
+}
+}  // namespace
+
 VolumeIntegrals IntegrateVolume(const TriangleMesh& mesh) {
   VolumeIntegrals out;
   for (const auto& t : mesh.triangles) {
@@ -47,17 +56,15 @@ VolumeIntegrals IntegrateVolume(const TriangleMesh& mesh) {
     const Vec3& b = mesh.vertices[t[1]];
     const Vec3& c = mesh.vertices[t[2]];
     const double v = a.dot(b.cross(c)) / 6.0;  // signed tetrahedron (0, a, b, c)
-    const Vec3 sum = a + b + c;                // the fourth vertex is the origin
     out.volume += v;
-    out.first += v * sum / 4.0;
-    out.second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + sum * sum.transpose());
+    out.first += v * (a + b + c) / 4.0;  // the fourth vertex is the origin
+    out.second += v / 20.0 * CornerMoments(a, b, c);
   }
   return out;
 }
 
 Mat3 TriangleSecondMoment(const Vec3& a, const Vec3& b, const Vec3& c, double area) {
-  const Vec3 sum = a + b + c;
-  return area / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + sum * sum.transpose());
+  return area / 12.0 * CornerMoments(a, b, c);
 }
 
 SurfaceIntegrals IntegrateSurface(const TriangleMesh& mesh) {
