@@ -31,8 +31,9 @@ void BM_DecayStep(benchmark::State& bench, double rate_hz) {
   const double sim_seconds = static_cast<double>(steps) * model->dt;
   bench.counters["real_time_factor"] = benchmark::Counter(sim_seconds, benchmark::Counter::kIsRate);
   bench.counters["triangles"] = static_cast<double>(model->hull_B.TriangleCount());
-  bench.counters["ns_per_triangle_step"] = benchmark::Counter(
-      static_cast<double>(steps) * static_cast<double>(model->hull_B.TriangleCount()) / 1e9,
+  // Seconds per hull triangle per step; printed with an SI prefix ("1.2n" is 1.2 ns).
+  bench.counters["s_per_triangle_step"] = benchmark::Counter(
+      static_cast<double>(steps) * static_cast<double>(model->hull_B.TriangleCount()),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK_CAPTURE(BM_DecayStep, 500Hz, 500.0)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
@@ -50,8 +51,8 @@ void BM_Pressure(benchmark::State& bench, bool reference) {
                                       : model->pressure->Hydrostatic(pose, 9810.0, calm, 0.0, &stats);
     benchmark::DoNotOptimize(w);
   }
-  bench.counters["ns_per_triangle"] = benchmark::Counter(
-      static_cast<double>(bench.iterations()) * static_cast<double>(model->hull_B.TriangleCount()) / 1e9,
+  bench.counters["s_per_triangle"] = benchmark::Counter(
+      static_cast<double>(bench.iterations()) * static_cast<double>(model->hull_B.TriangleCount()),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   if (!reference) {
     bench.counters["clipped_clusters"] = static_cast<double>(stats.clipped_clusters);

@@ -112,7 +112,9 @@ int HullPressureIntegrator::Classify(const Cluster& c, const Vec3& w, double pz,
   return 0;
 }
 
-void HullPressureIntegrator::AddTriangle(const Triangle& tri, const std::array<double, 3>& d, Wrench& sum) {
+// Inlined into the cluster loop so the running sums stay in registers (bench/decay_run_bench.cpp).
+[[gnu::always_inline]] inline void HullPressureIntegrator::AddTriangle(const Triangle& tri,
+                                                                      const std::array<double, 3>& d, Wrench& sum) {
   // Accumulates 3 F and 12 M (the constant factors are applied once, in Hydrostatic()).
   const int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
   if (wet == 0) return;
