@@ -1,6 +1,8 @@
 # hydro: water and what it does to a hull. Eigen only (DESIGN.md, the rooms).
 add_library(vesselsim_hydro
   geometry.cpp
+  wave_field.cpp
+  linear_waves.cpp
   triangle_mesh.cpp
   hull_shapes.cpp
   mass_properties.cpp

@@ -1,10 +1,12 @@
 #include "vesselsim/hydro/hull_pressure.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 
-#include "vesselsim/hydro/free_surface_clip.hpp"
+#include "vesselsim/hydro/linear_waves.hpp"
 
 namespace vesselsim::hydro {
 namespace {
@@ -22,6 +24,49 @@ std::uint64_t MortonCode(const Vec3& p, const Vec3& lo, const Vec3& span) {
     for (int i = 0; i < 3; ++i) code = (code << 1) | ((q[i] >> bit) & 1u);
   }
   return code;
+}
+
+// Deterministic k-means of points into at most `count` centres, seeded by farthest-point sampling.
+std::vector<int> Partition(const std::vector<Vec3>& points, int count, std::vector<Vec3>& centres) {
+  centres.clear();
+  std::vector<int> label(points.size(), 0);
+  if (points.empty()) return label;
+  centres.push_back(points.front());
+  while (static_cast<int>(centres.size()) < std::min<int>(count, static_cast<int>(points.size()))) {
+    std::size_t farthest = 0;
+    double best = -1;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& c : centres) nearest = std::min(nearest, (points[i] - c).squaredNorm());
+      if (nearest > best) {
+        best = nearest;
+        farthest = i;
+      }
+    }
+    centres.push_back(points[farthest]);
+  }
+  for (int iter = 0; iter < 50; ++iter) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0; c < centres.size(); ++c) {
+        const double d = (points[i] - centres[c]).squaredNorm();
+        if (d < best) {
+          best = d;
+          label[i] = static_cast<int>(c);
+        }
+      }
+    }
+    std::vector<Vec3> sum(centres.size(), Vec3::Zero());
+    std::vector<int> n(centres.size(), 0);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      sum[label[i]] += points[i];
+      ++n[label[i]];
+    }
+    for (std::size_t c = 0; c < centres.size(); ++c) {
+      if (n[c] > 0) centres[c] = sum[c] / n[c];
+    }
+  }
+  return label;
 }
 
 }  // namespace
@@ -82,6 +127,7 @@ HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B) {
     }
     clusters_.push_back(make(begin, end, lo_c, hi_c, sums));
   }
+  std::vector<Vec3> group_centres;
   for (std::size_t begin = 0; begin < clusters_.size(); begin += kClustersPerGroup) {
     const std::size_t end = std::min(clusters_.size(), begin + kClustersPerGroup);
     Vec3 lo_g = Vec3::Constant(1e300), hi_g = Vec3::Constant(-1e300);
@@ -93,6 +139,14 @@ HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B) {
       sums += c.sums;
     }
     groups_.push_back(make(begin, end, lo_g, hi_g, sums));
+    group_centres.push_back(groups_.back().centre);
+    group_radius_ = std::max(group_radius_, groups_.back().half.norm());
+  }
+  const std::vector<int> label = Partition(group_centres, kMaxStations, stations_);
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    groups_[g].station = label[g];
+    const Cluster& grp = groups_[g];
+    station_radius_ = std::max(station_radius_, (grp.centre - stations_[label[g]]).norm() + grp.half.norm());
   }
 }
 
@@ -104,135 +158,201 @@ HullPressureIntegrator::WetSums& HullPressureIntegrator::WetSums::operator+=(con
   return *this;
 }
 
-int HullPressureIntegrator::Classify(const Cluster& c, const Vec3& w, double pz, double reach, bool calm) {
-  const double centre_depth = w.dot(c.centre) + pz;
-  const double extent = w.cwiseAbs().dot(c.half);  // half the box's extent along world down
-  if (centre_depth + extent + reach <= 0.0) return -1;
-  if (calm && centre_depth - extent >= 0.0) return 1;
+int HullPressureIntegrator::Classify(const Cluster& c, const LinearField& depth) {
+  const double centre_depth = depth.At(c.centre);
+  const double extent = depth.gradient.cwiseAbs().dot(c.half);  // half the box's range of depth
+  if (centre_depth + extent <= 0.0) return -1;
+  if (centre_depth - extent >= 0.0) return 1;
   return 0;
 }
 
+void HullPressureIntegrator::AddWet(const WetSums& w, const LinearField& head, Wrench& sum) {
+  sum.force_B -= 3.0 * (w.P * head.gradient + head.value * w.S);
+  sum.torque_B += 12.0 * (w.Mq * head.gradient - head.value * w.m);
+}
+
 // Inlined into the cluster loop so the running sums stay in registers (bench/decay_run_bench.cpp).
+template <bool kHeadIsDepth>
 [[gnu::always_inline]] inline void HullPressureIntegrator::AddTriangle(const Triangle& tri,
-                                                                      const std::array<double, 3>& d, Wrench& sum) {
+                                                                      const std::array<double, 3>& d,
+                                                                      const std::array<double, 3>& h,
+                                                                      Wrench& sum) {
   // Accumulates 3 F and 12 M (the constant factors are applied once, in Hydrostatic()).
   const int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
   if (wet == 0) return;
-  // The whole triangle: 3F = -S sum(d), 12M = -(sum d_i r_i + sum(d) sum(r)) x S.
-  const double dsum = d[0] + d[1] + d[2];
-  const Vec3 arm_full = d[0] * tri.r[0] + d[1] * tri.r[1] + d[2] * tri.r[2] + dsum * tri.sum;
+  // The whole triangle: 3F = -S sum(h), 12M = -(sum h_i r_i + sum(h) sum(r)) x S.
+  const double hsum = h[0] + h[1] + h[2];
+  const Vec3 arm_full = h[0] * tri.r[0] + h[1] * tri.r[1] + h[2] * tri.r[2] + hsum * tri.sum;
   if (wet == 3) {
-    sum.force_B -= tri.S * dsum;
+    sum.force_B -= tri.S * hsum;
     sum.torque_B -= arm_full.cross(tri.S);
     return;
   }
-  // The waterline cuts off the corner at the odd vertex a: p on edge a-b, q on edge a-c, with
+  // The waterline (d = 0) cuts off the corner at the odd vertex a: p on edge a-b, q on edge a-c, with
   // p - a = s1 (b - a), q - a = s2 (c - a), so the corner triangle (a, p, q) has vector area s1 s2 S
-  // and depths (d_a, 0, 0). When a is wet the corner is the wet part; when a is dry the wet part is
-  // the whole triangle less the corner, exactly, because d is linear over the whole triangle.
+  // and heads (h_a, h_a + s1 (h_b - h_a), h_a + s2 (h_c - h_a)). When a is wet the corner is the wet
+  // part; when a is dry the wet part is the whole triangle less the corner, exactly, because h is
+  // linear over the whole triangle.
   const bool lone_wet = wet == 1;
   const int ia = ((d[0] > 0) == lone_wet) ? 0 : ((d[1] > 0) == lone_wet) ? 1 : 2;
   const int ib = ia == 2 ? 0 : ia + 1, ic = ia == 0 ? 2 : ia - 1;
   const double s1 = d[ia] / (d[ia] - d[ib]), s2 = d[ia] / (d[ia] - d[ic]);
   const Vec3& a = tri.r[ia];
+  const Vec3 ab = s1 * (tri.r[ib] - a), ac = s2 * (tri.r[ic] - a);  // p = a + ab, q = a + ac
+  const double ha = h[ia];
   const Vec3 S_corner = (s1 * s2) * tri.S;
-  // arm of the corner: d_a a + d_a (a + p + q) = d_a (4a + s1 (b - a) + s2 (c - a))
-  const Vec3 arm_corner = d[ia] * (4.0 * a + s1 * (tri.r[ib] - a) + s2 * (tri.r[ic] - a));
-  const Vec3 force_corner = S_corner * d[ia];
+  double corner_sum;
+  Vec3 arm_corner;
+  if constexpr (kHeadIsDepth) {
+    // In calm water h = d, which is zero at p and q: arm = h_a a + h_a (a + p + q).
+    corner_sum = ha;
+    arm_corner = ha * (4.0 * a + ab + ac);
+  } else {
+    const double hp = ha + s1 * (h[ib] - ha), hq = ha + s2 * (h[ic] - ha);
+    corner_sum = ha + hp + hq;
+    arm_corner = ha * a + hp * (a + ab) + hq * (a + ac) + corner_sum * (3.0 * a + ab + ac);
+  }
+  const Vec3 force_corner = S_corner * corner_sum;
   const Vec3 torque_corner = arm_corner.cross(S_corner);
   if (lone_wet) {
     sum.force_B -= force_corner;
     sum.torque_B -= torque_corner;
   } else {
-    sum.force_B -= tri.S * dsum - force_corner;
+    sum.force_B -= tri.S * hsum - force_corner;
     sum.torque_B -= arm_full.cross(tri.S) - torque_corner;
   }
 }
 
-void HullPressureIntegrator::AddWetTriangle(const WetTriangle& w, Wrench& sum) {
-  const Vec3 S = 0.5 * (w.r[1] - w.r[0]).cross(w.r[2] - w.r[0]);
-  const double dsum = w.depth[0] + w.depth[1] + w.depth[2];
-  sum.force_B -= S * (dsum / 3.0);
-  const Vec3 arm = w.depth[0] * w.r[0] + w.depth[1] * w.r[1] + w.depth[2] * w.r[2] + dsum * (w.r[0] + w.r[1] + w.r[2]);
-  sum.torque_B -= arm.cross(S) / 12.0;
-}
-
-
-std::array<double, 3> HullPressureIntegrator::Depths(const Triangle& tri, const Pose& pose,
-                                                     const WaveField& waves, double t) const {
-  std::array<double, 3> d{};
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 p = pose.R_NB * tri.r[k] + pose.p_NB_N;
-    d[k] = p.z() + waves.Elevation(p.x(), p.y(), t);
+template <bool kHeadIsDepth>
+void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const LinearField& depth, const LinearField& head,
+                                            Wrench& sum, WetSums& wet, PressureStats& stats) const {
+  const int group_state = Classify(g, depth);
+  if (group_state < 0) {
+    ++stats.dry_groups;
+    return;
   }
-  return d;
+  if (group_state > 0) {
+    ++stats.wet_groups;
+    wet += g.sums;
+    return;
+  }
+  for (std::size_t ci = g.begin; ci < g.end; ++ci) {
+    const Cluster& c = clusters_[ci];
+    const int state = Classify(c, depth);
+    if (state < 0) {
+      ++stats.dry_clusters;
+      continue;
+    }
+    if (state > 0) {
+      ++stats.wet_clusters;
+      wet += c.sums;
+      continue;
+    }
+    ++stats.clipped_clusters;
+    for (std::size_t i = c.begin; i < c.end; ++i) {
+      const Triangle& tri = triangles_[i];
+      const std::array<double, 3> d{depth.At(tri.r[0]), depth.At(tri.r[1]), depth.At(tri.r[2])};
+      const std::array<double, 3> h =
+          kHeadIsDepth ? d : std::array<double, 3>{head.At(tri.r[0]), head.At(tri.r[1]), head.At(tri.r[2])};
+      AddTriangle<kHeadIsDepth>(tri, d, h, sum);
+    }
+    stats.clipped_triangles += c.end - c.begin;
+  }
 }
 
 Wrench HullPressureIntegrator::Hydrostatic(const Pose& pose, double rho_g, const WaveField& waves, double t,
                                            PressureStats* stats) const {
-  const Vec3 w = pose.R_NB.row(2).transpose();  // world down in body axes
-  const double pz = pose.p_NB_N.z();
-  const bool calm = waves.IsCalm();
-  const double reach = waves.MaxElevation();
-  Wrench sum;  // accumulated per unit rho g
-  WetSums wet;
+  Wrench sum;  // 3 F and 12 M per unit rho g
   PressureStats local;
-  for (const Cluster& g : groups_) {
-    const int group_state = Classify(g, w, pz, reach, calm);
-    if (group_state < 0) {
-      ++local.dry_groups;
-      continue;
+  const Mat3& R = pose.R_NB;
+  if (waves.IsCalm()) {
+    // d = h = z = w . r + p_z, w the world down axis in body coordinates: exact and shared.
+    const LinearField z{R.row(2).transpose(), pose.p_NB_N.z()};
+    WetSums wet;
+    for (const Cluster& g : groups_) IntegrateGroup<true>(g, z, z, sum, wet, local);
+    AddWet(wet, z, sum);
+  } else {
+    std::array<WaveExpansion, kMaxStations> expansion;
+    const double reach = waves.MaxElevation();
+    for (std::size_t s = 0; s < stations_.size(); ++s) {
+      const Vec3 at = R * stations_[s] + pose.p_NB_N;
+      // A station farther above the mean level than any wave can reach serves only dry groups.
+      if (at.z() + reach + station_radius_ < 0) continue;
+      expansion[s] = waves.Expand(at, t);
+      ++local.wave_expansions;
     }
-    if (group_state > 0) {
-      ++local.wet_groups;
-      wet += g.sums;
-      continue;
-    }
-    for (std::size_t ci = g.begin; ci < g.end; ++ci) {
-      const Cluster& c = clusters_[ci];
-      const int state = Classify(c, w, pz, reach, calm);
-      if (state < 0) {
-        ++local.dry_clusters;
+    for (const Cluster& g : groups_) {
+      const Vec3 c_N = R * g.centre + pose.p_NB_N;
+      // Cheap cull before any wave model: the box cannot reach the highest crest.
+      if (c_N.z() + g.half.norm() + reach <= 0) {
+        ++local.dry_groups;
         continue;
       }
-      if (state > 0) {
-        ++local.wet_clusters;
-        wet += c.sums;
-        continue;
-      }
-      ++local.clipped_clusters;
-      for (std::size_t i = c.begin; i < c.end; ++i) {
-        const Triangle& tri = triangles_[i];
-        std::array<double, 3> d;
-        if (calm) {
-          for (int k = 0; k < 3; ++k) d[k] = w.dot(tri.r[k]) + pz;
-        } else {
-          d = Depths(tri, pose, waves, t);
-        }
-        AddTriangle(tri, d, sum);
-      }
-      local.clipped_triangles += c.end - c.begin;
+      const WaveExpansion& e = expansion[static_cast<std::size_t>(g.station)];
+      Eigen::Vector2d slope;
+      Vec3 head_gradient;
+      const double zeta = e.ElevationAt(c_N, &slope);
+      const double q = e.HeadAt(c_N, &head_gradient);
+      // World-frame linear fields about the group centre, then expressed in body coordinates.
+      const Vec3 depth_gradient_B = R.transpose() * Vec3(slope.x(), slope.y(), 1.0);
+      const Vec3 head_gradient_B = R.transpose() * (head_gradient + Vec3::UnitZ());
+      const LinearField depth{depth_gradient_B, c_N.z() + zeta - depth_gradient_B.dot(g.centre)};
+      const LinearField head{head_gradient_B, c_N.z() + q - head_gradient_B.dot(g.centre)};
+      WetSums wet;  // this group's own head field
+      IntegrateGroup<false>(g, depth, head, sum, wet, local);
+      AddWet(wet, head, sum);
     }
   }
   Wrench total;
-  total.force_B = rho_g * (sum.force_B / 3.0 - (wet.P * w + pz * wet.S));
-  total.torque_B = rho_g * (sum.torque_B / 12.0 + (wet.Mq * w - pz * wet.m));
+  total.force_B = rho_g / 3.0 * sum.force_B;
+  total.torque_B = rho_g / 12.0 * sum.torque_B;
   if (stats) *stats = local;
   return total;
 }
 
 Wrench HullPressureIntegrator::HydrostaticReference(const Pose& pose, double rho_g, const WaveField& waves,
                                                     double t) const {
+  // Independent of the shortcuts: the general clipper, the head interpolated barycentrically at the
+  // cut points, and the plain linear-pressure triangle formula.
   Wrench sum;
   for (const Triangle& tri : triangles_) {
-    const std::array<double, 3> d = Depths(tri, pose, waves, t);
-    std::array<WetTriangle, 2> wet;  // every triangle through the clipper: this is the reference
+    std::array<double, 3> d, h;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 p = pose.R_NB * tri.r[k] + pose.p_NB_N;
+      d[k] = p.z() + waves.Elevation(p.x(), p.y(), t);
+      h[k] = p.z() + waves.DynamicHead(p, t);
+    }
+    std::array<WetTriangle, 2> wet;
     const int count = ClipBelowSurface(tri.r, d, wet);
-    for (int k = 0; k < count; ++k) AddWetTriangle(wet[k], sum);
+    const double area2 = tri.S.squaredNorm();
+    for (int w = 0; w < count; ++w) {
+      std::array<double, 3> hw;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& x = wet[w].r[k];
+        // Barycentric weights of r1 and r2: the areas of (r0, x, r2) and (r0, r1, x) over the whole.
+        const double l1 = 0.5 * (x - tri.r[0]).cross(tri.r[2] - tri.r[0]).dot(tri.S) / area2;
+        const double l2 = 0.5 * (tri.r[1] - tri.r[0]).cross(x - tri.r[0]).dot(tri.S) / area2;
+        hw[k] = (1 - l1 - l2) * h[0] + l1 * h[1] + l2 * h[2];
+      }
+      const auto& r = wet[w].r;
+      const Vec3 S = 0.5 * (r[1] - r[0]).cross(r[2] - r[0]);
+      const double hsum = hw[0] + hw[1] + hw[2];
+      sum.force_B -= S * (hsum / 3.0);
+      sum.torque_B -= (hw[0] * r[0] + hw[1] * r[1] + hw[2] * r[2] + hsum * (r[0] + r[1] + r[2])).cross(S) / 12.0;
+    }
   }
   sum.force_B *= rho_g;
   sum.torque_B *= rho_g;
   return sum;
+}
+
+double MaxWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius) {
+  double bound = 0;
+  for (const auto& c : components) {
+    const double kr = c.k * station_radius, kg = c.k * group_radius;
+    bound += std::abs(c.amplitude) * (kr * kr * kr / 6 + kg * kg / 2);
+  }
+  return bound;
 }
 
 }  // namespace vesselsim::hydro

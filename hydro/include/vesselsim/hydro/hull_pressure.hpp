@@ -1,20 +1,29 @@
 #pragma once
-// Pressure force and moment on a hull mesh clipped at the moving free surface.
+// Pressure force and moment on a hull mesh clipped at the moving free surface: hydrostatics in calm
+// water, Froude-Krylov (hydrostatic + incident-wave pressure) in waves, by one path.
 //
-// Hydrostatic pressure p = rho g d, d the depth below the instantaneous surface, integrated over the
-// wetted part of each triangle. With p linear over a (clipped) triangle of vector area S = A n:
-//   F = -rho g S (d0 + d1 + d2) / 3,
-//   M = -rho g / 12 (sum_i d_i r_i + (sum_i d_i)(sum_i r_i)) x S          (moment about the origin),
-// exact for a flat surface (the integral of a product of two linear functions over a triangle is
+// The wet part of the hull is where the depth below the instantaneous surface d = z + zeta is positive;
+// over it the pressure is p = rho g h, h = z + q the pressure head (q the waves' dynamic head; h = d in
+// calm water). With h linear over a (clipped) triangle of vector area S = A n:
+//   F = -rho g S (h0 + h1 + h2) / 3,
+//   M = -rho g / 12 (sum_i h_i r_i + (sum_i h_i)(sum_i r_i)) x S          (moment about the origin),
+// exact for linear h (the integral of a product of two linear functions over a triangle is
 // A/12 (sum f_i g_i + sum f_i sum g_i)).
 //
-// Speed: in calm water d = w . r + p_z with w the world down axis in body coordinates, so over a
-// triangle that is wholly under water the integrals are linear in (w, p_z):
-//   F = -rho g (P w + p_z S),  M = rho g (Mq w - p_z m),
+// Speed. Whenever h is linear in body coordinates over a set of triangles wholly under water,
+// h = h0 + g . r, the integrals are linear in (g, h0):
+//   F = -rho g (P g + h0 S),  M = rho g (Mq g - h0 m),
 // with P = sum S c^T, Mq = sum [n]x Q (Q = int r r^T dA), m = sum c x S precomputed per cluster of
-// neighbouring triangles. Each step, a cluster whose bounding box is wholly wet costs O(1), one that
-// is wholly dry costs nothing, and in the clusters the waterline passes through only the triangles it
-// crosses are clipped. The result is the same as clipping every triangle, to round-off.
+// neighbouring triangles and per group of clusters. A cluster wholly wet costs O(1), one wholly dry
+// nothing, and in the clusters the waterline crosses only the triangles it crosses are clipped.
+//   Calm water: d = h = w . r + p_z with w the world down axis in body coordinates, exactly linear
+//   everywhere: the result equals clipping every triangle, to round-off.
+//   Waves: at a few stations on the hull the wave field is expanded to second order (WaveExpansion);
+//   each group of clusters takes d and h linearised about its own centre from its station's
+//   expansion. Evaluating the wave components at S stations instead of at every wet vertex is what
+//   makes irregular seas affordable; the error is bounded by the expansion's third-order remainder,
+//   sum a k^3 R^3 / 6 (R the station radius), plus the linearisation within a group,
+//   sum a k^2 r^2 / 2 (r the group radius): see MaxWaveModelError().
 #include <cstddef>
 #include <vector>
 
@@ -31,6 +40,7 @@ struct PressureStats {
   std::size_t dry_clusters = 0;      // skipped
   std::size_t clipped_clusters = 0;  // integrated triangle by triangle
   std::size_t clipped_triangles = 0;  // in clipped clusters, whether the waterline crosses them or not
+  std::size_t wave_expansions = 0;   // stations where the wave field was evaluated
 };
 
 // Built once from a hull mesh in body coordinates (origin at the centre of gravity); immutable and
@@ -39,16 +49,21 @@ class HullPressureIntegrator {
  public:
   static constexpr int kTrianglesPerCluster = 4;  // chosen by bench/decay_run_bench.cpp
   static constexpr int kClustersPerGroup = 16;
+  static constexpr int kMaxStations = 8;          // wave expansions per step (bench/wave_run_bench.cpp)
 
   explicit HullPressureIntegrator(const TriangleMesh& mesh_B);
 
   // Pressure wrench about the body origin in body axes. rho_g = water density * gravity [N/m^3].
   Wrench Hydrostatic(const Pose& pose, double rho_g, const WaveField& waves, double t,
                      PressureStats* stats = nullptr) const;
-  // The same, clipping every triangle one by one: the reference the cluster shortcut is tested against.
+  // The same, with the depth and head evaluated exactly at every vertex and every triangle clipped:
+  // the reference the shortcuts are tested against.
   Wrench HydrostaticReference(const Pose& pose, double rho_g, const WaveField& waves, double t) const;
 
   std::size_t TriangleCount() const { return triangles_.size(); }
+  // Largest distance from a station to the groups it serves, and from a group's centre to its corners [m].
+  double StationRadius() const { return station_radius_; }
+  double GroupRadius() const { return group_radius_; }
 
  private:
   struct Triangle {
@@ -71,18 +86,39 @@ class HullPressureIntegrator {
     Vec3 centre = Vec3::Zero();       // [m]
     Vec3 half = Vec3::Zero();         // [m] half sizes
     WetSums sums;
+    int station = 0;                  // level 1: the wave station that serves it
   };
-  // Adds the pressure wrench (per unit rho g) of one triangle whose vertices have the given depths.
-  static void AddTriangle(const Triangle& tri, const std::array<double, 3>& depth, Wrench& sum);
-  static void AddWetTriangle(const WetTriangle& wet, Wrench& sum);
-  std::array<double, 3> Depths(const Triangle& tri, const Pose& pose, const WaveField& waves, double t) const;
-
-  // Classifies a box against the surface: -1 wholly dry, +1 wholly wet (calm water only), 0 cut.
-  static int Classify(const Cluster& c, const Vec3& w, double pz, double reach, bool calm);
+  // f(r) = value + gradient . r in body coordinates.
+  struct LinearField {
+    Vec3 gradient = Vec3::Zero();
+    double value = 0;
+    double At(const Vec3& r) const { return gradient.dot(r) + value; }
+  };
+  // Adds 3 F and 12 M (per unit rho g) of one triangle with vertex depths d and heads h; kHeadIsDepth
+  // when h = d (calm water).
+  template <bool kHeadIsDepth>
+  static void AddTriangle(const Triangle& tri, const std::array<double, 3>& d, const std::array<double, 3>& h,
+                          Wrench& sum);
+  // -1 wholly dry, +1 wholly wet, 0 cut, for a box against the depth field.
+  static int Classify(const Cluster& c, const LinearField& depth);
+  // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
+  static void AddWet(const WetSums& sums, const LinearField& head, Wrench& sum);
+  // Integrates one group whose depth and head are linear over it: cut triangles into `sum`, wholly
+  // wet clusters into `wet` (for AddWet with the same head).
+  template <bool kHeadIsDepth>
+  void IntegrateGroup(const Cluster& g, const LinearField& depth, const LinearField& head, Wrench& sum,
+                      WetSums& wet, PressureStats& stats) const;
 
   std::vector<Triangle> triangles_;
   std::vector<Cluster> clusters_;  // level 0
   std::vector<Cluster> groups_;    // level 1
+  std::vector<Vec3> stations_;     // [m] body frame
+  double station_radius_ = 0, group_radius_ = 0;
 };
+
+// Bound on the difference between the wave model the integrator uses and the exact sum of components,
+// in pressure head or elevation [m]: sum a k^3 R^3 / 6 + sum a k^2 r^2 / 2 (Taylor remainders).
+struct WaveComponent;
+double MaxWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius);
 
 }  // namespace vesselsim::hydro

@@ -1,13 +1,35 @@
 #pragma once
 // The water surface that every force and every picture is computed from. One interface, so that the
 // physics and the renderer can never disagree about where the water is (REFERENCES.md, Waves).
+//
+// Conventions: NED world axes; zeta is the surface elevation above the mean level (positive up), so a
+// point at NED depth z is under water when z + zeta > 0. The pressure head is p / (rho g): z for calm
+// water, z plus the dynamic head q of the incident waves otherwise.
+#include <Eigen/Core>
+
+#include "vesselsim/hydro/geometry.hpp"
 
 namespace vesselsim::hydro {
 
-// Free-surface elevation zeta(x, y, t): height of the surface above the mean level [m, positive up],
-// at NED horizontal position (x north, y east) [m] and time t [s]. A point at NED depth z is under
-// water when z + zeta > 0. Implementations are immutable after construction and safe to share.
-// Not copyable through the interface; concrete fields are small values.
+// A second-order Taylor model of the incident wave field about one point (world axes): what the hull
+// pressure integration evaluates instead of the full sum of wave components at every vertex.
+struct WaveExpansion {
+  Vec3 origin = Vec3::Zero();                       // [m] NED
+  double elevation = 0;                             // zeta [m]
+  Eigen::Vector2d elevation_gradient = Eigen::Vector2d::Zero();   // d zeta / d(x, y)
+  Eigen::Matrix2d elevation_hessian = Eigen::Matrix2d::Zero();    // [1/m]
+  double head = 0;                                  // dynamic pressure head q [m]
+  Vec3 head_gradient = Vec3::Zero();                // dq / d(x, y, z)
+  Mat3 head_hessian = Mat3::Zero();                 // [1/m]
+  Vec3 velocity = Vec3::Zero();                     // [m/s] orbital velocity at the origin, NED
+
+  // Evaluated at p_N: elevation and its horizontal gradient; dynamic head and its gradient.
+  double ElevationAt(const Vec3& p_N, Eigen::Vector2d* gradient = nullptr) const;
+  double HeadAt(const Vec3& p_N, Vec3* gradient = nullptr) const;
+};
+
+// Implementations are immutable after construction and safe to share. Not copyable through the
+// interface; concrete fields are values.
 class WaveField {
  public:
   WaveField() = default;
@@ -15,18 +37,32 @@ class WaveField {
   WaveField& operator=(const WaveField&) = delete;
   virtual ~WaveField() = default;
 
+  // zeta(x, y, t) [m].
   virtual double Elevation(double x, double y, double t) const = 0;
+  // Dynamic pressure head q at NED point p and time t [m]: the total pressure is rho g (z + q).
+  virtual double DynamicHead(const Vec3& p_N, double t) const = 0;
+  // Orbital velocity of the water at p [m/s], NED.
+  virtual Vec3 Velocity(const Vec3& p_N, double t) const = 0;
+  // The Taylor model about p.
+  virtual WaveExpansion Expand(const Vec3& p_N, double t) const = 0;
   // An upper bound of |zeta| over all x, y, t: lets the pressure integration skip hull parts that
   // cannot be reached by the water.
   virtual double MaxElevation() const = 0;
-  // True only for the plane zeta = 0: then the hydrostatic pressure is linear in position and whole
-  // submerged parts of the hull integrate in closed form.
+  // True only for the plane zeta = 0: then the pressure is rho g z, linear in position, and whole
+  // submerged parts of the hull integrate in closed form without any wave model.
   virtual bool IsCalm() const { return false; }
 };
 
 class CalmWater final : public WaveField {
  public:
   double Elevation(double, double, double) const override { return 0.0; }
+  double DynamicHead(const Vec3&, double) const override { return 0.0; }
+  Vec3 Velocity(const Vec3&, double) const override { return Vec3::Zero(); }
+  WaveExpansion Expand(const Vec3& p_N, double) const override {
+    WaveExpansion e;
+    e.origin = p_N;
+    return e;
+  }
   double MaxElevation() const override { return 0.0; }
   bool IsCalm() const override { return true; }
 };

@@ -1,0 +1,81 @@
+#pragma once
+// Linear (Airy) waves: regular waves and irregular seas as sums of components (REFERENCES.md, Waves).
+//
+// Component i: zeta_i = a_i cos(theta_i), theta_i = w_i t - k_i (x cos b_i + y sin b_i) + phi_i, with
+// b_i the direction the component travels toward (clockwise from north) and w_i^2 = g k_i tanh(k_i h).
+// Below the mean level, at depth z (NED, z > 0), the dynamic pressure head and the orbital velocity are
+//   q_i = a_i cos(theta_i) cosh(k (h - z)) / cosh(k h),
+//   u_i = a_i w_i cosh(k (h - z)) / sinh(k h) cos(theta_i) along b_i,
+//   w_up_i = a_i w_i sinh(k (h - z)) / sinh(k h) sin(theta_i)
+// (Airy theory, e.g. Faltinsen 1990, Sea Loads on Ships and Offshore Structures, table 2.1). Between the
+// mean level and a crest (z < 0) the same expressions are continued analytically: that keeps the field
+// smooth and the total head z + q = zeta + O(k zeta^2) zero at the surface to first order, which is what
+// linear theory can claim there.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vesselsim/hydro/wave_field.hpp"
+
+namespace vesselsim::hydro {
+
+struct WaveComponent {
+  double amplitude = 0;  // a [m]
+  double omega = 0;      // w [rad/s]
+  double k = 0;          // wave number [rad/m]
+  double direction = 0;  // b [rad], toward which the component travels, clockwise from north
+  double phase = 0;      // phi [rad]
+};
+
+// Wave number from the finite-depth dispersion relation w^2 = g k tanh(k h), by Newton's method
+// (depth <= 0 or infinite: deep water, k = w^2 / g).
+double WaveNumber(double omega, double depth, double g);
+
+// One-sided spectra S(w) [m^2 s / rad] (REFERENCES.md; Fossen MSS waveSpectrum.m, DNV-RP-C205 3.5.5).
+double PiersonMoskowitz(double omega, double hs, double tp);
+double Jonswap(double omega, double hs, double tp, double gamma);
+
+// How a sea is drawn from its spectrum.
+struct SeaSpec {
+  std::string spectrum = "jonswap";  // pierson_moskowitz, jonswap or table
+  double hs = 0;                     // [m] significant wave height (unused for a table)
+  double tp = 0;                     // [s] peak period (unused for a table)
+  double gamma = 3.3;                // JONSWAP peak enhancement
+  std::vector<double> table_omega, table_density;  // a user spectrum: w [rad/s], S(w) [m^2 s/rad]
+  double direction = 0;              // [rad] mean direction of travel, clockwise from north
+  double spreading = 0;              // s of cos^2s((b - b0) / 2); 0 means long-crested
+  int components = 64;
+  double omega_min_factor = 0.5;     // frequency band [f_min, f_max] w_p
+  double omega_max_factor = 3.0;
+  std::uint64_t seed = 1;
+};
+
+// Components with frequencies in equal bins, jittered within each bin (so the record does not repeat),
+// amplitudes a = sqrt(2 S(w) dw), phases uniform, directions drawn from the spreading function; all
+// random numbers from `seed`.
+std::vector<WaveComponent> DrawSea(const SeaSpec& sea, double depth, double g);
+
+// The sum of components over water of depth `depth`, ramped in over `ramp_time` with
+// (1 - cos(pi t / T)) / 2 so a run does not start with a shock. Copyable value.
+class LinearWaveField final : public WaveField {
+ public:
+  LinearWaveField(std::vector<WaveComponent> components, double depth, double ramp_time);
+
+  double Elevation(double x, double y, double t) const override;
+  double DynamicHead(const Vec3& p_N, double t) const override;
+  Vec3 Velocity(const Vec3& p_N, double t) const override;
+  WaveExpansion Expand(const Vec3& p_N, double t) const override;
+  double MaxElevation() const override { return max_elevation_; }
+
+  const std::vector<WaveComponent>& components() const { return components_; }
+  double Ramp(double t) const;
+  // Spectral moment m0 = sum a^2 / 2 and Hs = 4 sqrt(m0) of the components (REFERENCES.md).
+  double SignificantHeight() const;
+
+ private:
+  double Depth(double k) const;  // the depth used in the hyperbolic terms: deep water beyond k h > 20
+  std::vector<WaveComponent> components_;
+  double depth_, ramp_time_, max_elevation_;
+};
+
+}  // namespace vesselsim::hydro
