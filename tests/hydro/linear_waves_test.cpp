@@ -1,0 +1,202 @@
+// Linear waves against closed forms: dispersion, spectra, the drawn sea's statistics, and the
+// Froude-Krylov force on a small body.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <unsupported/Eigen/FFT>
+
+#include "vesselsim/hydro/hull_pressure.hpp"
+#include "vesselsim/hydro/hull_shapes.hpp"
+#include "vesselsim/hydro/linear_waves.hpp"
+
+namespace vesselsim::hydro {
+namespace {
+
+constexpr double kG = 9.81, kPi = std::numbers::pi;
+
+TEST(LinearWaves, DispersionRelationDeepAndFiniteDepth) {
+  // w^2 = g k tanh(k h): deep water k = w^2 / g; shallow water k = w / sqrt(g h) (long-wave limit).
+  EXPECT_NEAR(WaveNumber(2.0, INFINITY, kG), 4.0 / kG, 1e-15);
+  EXPECT_NEAR(WaveNumber(2.0, 1000.0, kG), 4.0 / kG, 1e-15);
+  for (double h : {0.5, 2.0, 5.0, 20.0}) {
+    for (double w : {0.5, 1.0, 3.0, 8.0}) {
+      const double k = WaveNumber(w, h, kG);
+      EXPECT_NEAR(kG * k * std::tanh(k * h), w * w, 1e-12 * w * w) << h << " " << w;
+    }
+  }
+  const double h = 0.1, w = 0.2;
+  EXPECT_NEAR(WaveNumber(w, h, kG), w / std::sqrt(kG * h), 1e-3 * w / std::sqrt(kG * h));
+}
+
+TEST(LinearWaves, SpectraIntegrateToTheirSignificantHeight) {
+  // m0 = Hs^2 / 16 for Pierson-Moskowitz exactly; JONSWAP's normalisation (1 - 0.287 ln gamma) keeps it
+  // within about 1 % (DNV-RP-C205 3.5.5.4).
+  const double hs = 0.3, tp = 3.0;
+  double m0_pm = 0, m0_j = 0;
+  const double dw = 1e-4;
+  for (double w = dw / 2; w < 40; w += dw) {
+    m0_pm += PiersonMoskowitz(w, hs, tp) * dw;
+    m0_j += Jonswap(w, hs, tp, 3.3) * dw;
+  }
+  EXPECT_NEAR(4 * std::sqrt(m0_pm), hs, 1e-5 * hs);  // the tail beyond 40 rad/s holds 1e-5 of m0
+  EXPECT_NEAR(4 * std::sqrt(m0_j), hs, 0.01 * hs);
+  // Peaks at w_p = 2 pi / Tp.
+  const double wp = 2 * kPi / tp;
+  EXPECT_GT(Jonswap(wp, hs, tp, 3.3), Jonswap(wp * 0.97, hs, tp, 3.3));
+  EXPECT_GT(Jonswap(wp, hs, tp, 3.3), Jonswap(wp * 1.03, hs, tp, 3.3));
+}
+
+SeaSpec BenchmarkSea(std::uint64_t seed) {
+  SeaSpec s;
+  s.spectrum = "jonswap";
+  s.hs = 0.3;
+  s.tp = 3.0;
+  s.spreading = 4;
+  s.components = 64;
+  s.seed = seed;
+  return s;
+}
+
+TEST(LinearWaves, DrawnSeaGivesBackItsSignificantHeightAndPeakPeriod) {
+  const LinearWaveField sea(DrawSea(BenchmarkSea(11), INFINITY, kG), INFINITY, 0.0);
+  // The record at one point over an hour, sampled at 8 Hz: Hs = 4 std(zeta), Tp from the peak of the
+  // periodogram smoothed over 9 bins.
+  const int n = 8 * 3600;
+  std::vector<double> zeta(n);
+  double mean = 0;
+  for (int i = 0; i < n; ++i) mean += zeta[i] = sea.Elevation(1.0, -2.0, i / 8.0);
+  mean /= n;
+  double var = 0;
+  for (double z : zeta) var += (z - mean) * (z - mean);
+  const double hs = 4 * std::sqrt(var / n);
+  EXPECT_NEAR(hs, 0.3, 0.02 * 0.3);
+  Eigen::FFT<double> fft;
+  std::vector<std::complex<double>> spectrum;
+  fft.fwd(spectrum, zeta);
+  std::vector<double> power(n / 2);
+  for (int i = 0; i < n / 2; ++i) power[i] = std::norm(spectrum[i]);
+  int best = 0;
+  double best_power = 0;
+  for (int i = 5; i + 4 < n / 2; ++i) {
+    double p = 0;
+    for (int j = -4; j <= 4; ++j) p += power[i + j];
+    if (p > best_power) {
+      best_power = p;
+      best = i;
+    }
+  }
+  const double tp = n / 8.0 / best;
+  EXPECT_NEAR(tp, 3.0, 0.05 * 3.0);
+}
+
+TEST(LinearWaves, TheSeaRepeatsFromItsSeedAndDiffersAcrossSeeds) {
+  const auto a = DrawSea(BenchmarkSea(5), INFINITY, kG), b = DrawSea(BenchmarkSea(5), INFINITY, kG);
+  const auto c = DrawSea(BenchmarkSea(6), INFINITY, kG);
+  ASSERT_EQ(a.size(), 64u);
+  bool all_same = true, any_different = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    all_same &= a[i].phase == b[i].phase && a[i].omega == b[i].omega && a[i].direction == b[i].direction;
+    any_different |= a[i].phase != c[i].phase;
+  }
+  EXPECT_TRUE(all_same);
+  EXPECT_TRUE(any_different);
+}
+
+TEST(LinearWaves, SpreadingDrawsDirectionsAroundTheMean) {
+  SeaSpec s = BenchmarkSea(3);
+  s.direction = 1.0;
+  s.spreading = 10;
+  s.components = 400;
+  double sum_sin = 0, sum_cos = 0;
+  for (const auto& c : DrawSea(s, INFINITY, kG)) {
+    sum_sin += std::sin(c.direction - 1.0);
+    sum_cos += std::cos(c.direction - 1.0);
+  }
+  EXPECT_NEAR(std::atan2(sum_sin, sum_cos), 0.0, 0.05);
+  // cos^2s((b - b0) / 2) has E[cos(b - b0)] = s / (s + 1) (Longuet-Higgins et al. 1963).
+  EXPECT_NEAR(sum_cos / 400, 10.0 / 11.0, 0.03);
+}
+
+TEST(LinearWaves, ExpansionMatchesTheFieldToSecondOrder) {
+  const LinearWaveField sea(DrawSea(BenchmarkSea(2), 8.0, kG), 8.0, 0.0);
+  const Vec3 at(0.3, -0.2, 0.15);
+  const WaveExpansion e = sea.Expand(at, 12.3);
+  EXPECT_NEAR(e.elevation, sea.Elevation(at.x(), at.y(), 12.3), 1e-12);
+  EXPECT_NEAR(e.head, sea.DynamicHead(at, 12.3), 1e-12);
+  EXPECT_NEAR((e.velocity - sea.Velocity(at, 12.3)).norm(), 0.0, 1e-12);
+  // A step h away the quadratic model is off by O(h^3).
+  for (double h : {0.02, 0.01}) {
+    const Vec3 p = at + Vec3(h, -h, 0.5 * h);
+    const double err = std::abs(e.HeadAt(p) - sea.DynamicHead(p, 12.3));
+    const double err_z = std::abs(e.ElevationAt(p) - sea.Elevation(p.x(), p.y(), 12.3));
+    EXPECT_LT(err, 0.5 * MaxWaveModelError(sea.components(), 1.5 * h, 0.0)) << h;
+    EXPECT_LT(err_z, 0.5 * MaxWaveModelError(sea.components(), 1.5 * h, 0.0)) << h;
+  }
+}
+
+TEST(LinearWaves, RampStartsTheSeaSmoothly) {
+  const LinearWaveField sea(DrawSea(BenchmarkSea(2), INFINITY, kG), INFINITY, 10.0);
+  EXPECT_EQ(sea.Ramp(0.0), 0.0);
+  EXPECT_NEAR(sea.Ramp(5.0), 0.5, 1e-15);
+  EXPECT_EQ(sea.Ramp(10.0), 1.0);
+  EXPECT_EQ(sea.Elevation(0.0, 0.0, 0.0), 0.0);
+}
+
+TEST(FroudeKrylov, SmallSubmergedBodyFeelsTheLinearClosedForm) {
+  // A 0.1 m cube at 1 m depth in a regular deep-water wave (a = 0.05 m, T = 2 s, kL = 0.1): by the
+  // divergence theorem F = -rho g V grad(z + q), so the dynamic heave force is
+  // rho g V k a e^{-k z} cos(theta) (positive down, NED), up to O((kL)^2).
+  const double a = 0.05, T = 2.0, w = 2 * kPi / T, k = w * w / kG, V = 1e-3, rho_g = 1000 * kG;
+  const LinearWaveField wave({{a, w, k, 0.0, 0.0}}, INFINITY, 0.0);
+  const HullPressureIntegrator cube(MakeBox(Vec3::Zero(), Vec3::Constant(0.1), 2));
+  for (double t : {0.0, 0.3, 0.7, 1.1}) {
+    const Pose pose{Mat3::Identity(), Vec3(0, 0, 1.0)};
+    const double expected = rho_g * V * k * a * std::exp(-k * 1.0) * std::cos(w * t);
+    const double fast = cube.Hydrostatic(pose, rho_g, wave, t).force_B.z() + rho_g * V;
+    const double exact = cube.HydrostaticReference(pose, rho_g, wave, t).force_B.z() + rho_g * V;
+    const double scale = rho_g * V * k * a;
+    EXPECT_NEAR(exact, expected, 0.01 * scale) << t;
+    EXPECT_NEAR(fast, expected, 0.01 * scale) << t;
+    // Surge: F_x = -rho g V dq/dx = -rho g V k a e^{-kz} sin(theta).
+    const double fx = cube.Hydrostatic(pose, rho_g, wave, t).force_B.x();
+    EXPECT_NEAR(fx, -rho_g * V * k * a * std::exp(-k * 1.0) * std::sin(w * t), 0.01 * scale) << t;
+  }
+}
+
+TEST(FroudeKrylov, StationModelStaysWithinItsErrorBoundOnTheSwathHull) {
+  // The integrator's station-and-group wave model against exact per-vertex evaluation, on a twin hull
+  // in the benchmark sea: the force difference must stay within rho g A_wet times the head bound.
+  TriangleMesh hull;
+  for (double y : {-0.4, 0.4}) {
+    hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
+    for (double x : {-0.42, 0.42}) hull.Append(MakeCylinder(Vec3(x, y, 0.145), Vec3(x, y, -0.2), 0.055, 24, 7));
+  }
+  const HullPressureIntegrator integrator(hull);
+  const LinearWaveField sea(DrawSea(BenchmarkSea(4), INFINITY, kG), INFINITY, 0.0);
+  const double bound = MaxWaveModelError(sea.components(), integrator.StationRadius(), integrator.GroupRadius());
+  const double wetted = IntegrateSurface(hull).area;
+  const double rho_g = 1000 * kG;
+  double worst = 0, typical = 0;
+  for (int i = 0; i < 12; ++i) {
+    const double t = 1.23 * i;
+    const Pose pose{RotationFromEuler(0.05 * std::sin(t), 0.03 * std::cos(t), 0.2), Vec3(0.1 * t, 0.0, -0.05)};
+    const Wrench fast = integrator.Hydrostatic(pose, rho_g, sea, t);
+    const Wrench exact = integrator.HydrostaticReference(pose, rho_g, sea, t);
+    const double err = (fast.force_B - exact.force_B).norm();
+    worst = std::max(worst, err);
+    typical += err / 12;
+    EXPECT_LT(err, rho_g * wetted * bound) << t;
+  }
+  if (std::getenv("VESSELSIM_PRINT_TABLES")) {
+    std::printf("station model: worst force error %.4g N, mean %.4g N, bound %.4g N (head bound %.4g m)\n", worst,
+                typical, rho_g * wetted * bound, bound);
+  }
+  RecordProperty("worst_force_error_N", std::to_string(worst));
+  RecordProperty("mean_force_error_N", std::to_string(typical));
+}
+
+}  // namespace
+}  // namespace vesselsim::hydro
