@@ -223,9 +223,10 @@ template <bool kHeadIsDepth>
   }
 }
 
-template <bool kHeadIsDepth>
-void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const LinearField& depth, const LinearField& head,
-                                            Wrench& sum, WetSums& wet, PressureStats& stats) const {
+template <bool kCalm, class FieldsAt>
+void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const FieldsAt& fields_at, Wrench& sum,
+                                            WetSums& calm_wet, PressureStats& stats) const {
+  const auto [depth, head] = fields_at(g.centre, g.station);
   const int group_state = Classify(g, depth);
   if (group_state < 0) {
     ++stats.dry_groups;
@@ -233,28 +234,38 @@ void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const LinearField&
   }
   if (group_state > 0) {
     ++stats.wet_groups;
-    wet += g.sums;
+    if constexpr (kCalm) {
+      calm_wet += g.sums;
+    } else {
+      AddWet(g.sums, head, sum);
+    }
     return;
   }
   for (std::size_t ci = g.begin; ci < g.end; ++ci) {
     const Cluster& c = clusters_[ci];
-    const int state = Classify(c, depth);
+    const LinearField& cd = depth;
+    const LinearField& ch = head;
+    const int state = Classify(c, cd);
     if (state < 0) {
       ++stats.dry_clusters;
       continue;
     }
     if (state > 0) {
       ++stats.wet_clusters;
-      wet += c.sums;
+      if constexpr (kCalm) {
+        calm_wet += c.sums;
+      } else {
+        AddWet(c.sums, ch, sum);
+      }
       continue;
     }
     ++stats.clipped_clusters;
     for (std::size_t i = c.begin; i < c.end; ++i) {
       const Triangle& tri = triangles_[i];
-      const std::array<double, 3> d{depth.At(tri.r[0]), depth.At(tri.r[1]), depth.At(tri.r[2])};
+      const std::array<double, 3> d{cd.At(tri.r[0]), cd.At(tri.r[1]), cd.At(tri.r[2])};
       const std::array<double, 3> h =
-          kHeadIsDepth ? d : std::array<double, 3>{head.At(tri.r[0]), head.At(tri.r[1]), head.At(tri.r[2])};
-      AddTriangle<kHeadIsDepth>(tri, d, h, sum);
+          kCalm ? d : std::array<double, 3>{ch.At(tri.r[0]), ch.At(tri.r[1]), ch.At(tri.r[2])};
+      AddTriangle<kCalm>(tri, d, h, sum);
     }
     stats.clipped_triangles += c.end - c.begin;
   }
@@ -265,42 +276,54 @@ Wrench HullPressureIntegrator::Hydrostatic(const Pose& pose, double rho_g, const
   Wrench sum;  // 3 F and 12 M per unit rho g
   PressureStats local;
   const Mat3& R = pose.R_NB;
+  WetSums calm_wet;
   if (waves.IsCalm()) {
     // d = h = z = w . r + p_z, w the world down axis in body coordinates: exact and shared.
     const LinearField z{R.row(2).transpose(), pose.p_NB_N.z()};
-    WetSums wet;
-    for (const Cluster& g : groups_) IntegrateGroup<true>(g, z, z, sum, wet, local);
-    AddWet(wet, z, sum);
+    const auto fields_at = [&z](const Vec3&, int) { return std::pair{z, z}; };
+    for (const Cluster& g : groups_) IntegrateGroup<true>(g, fields_at, sum, calm_wet, local);
+    AddWet(calm_wet, z, sum);
   } else {
     std::array<WaveExpansion, kMaxStations> expansion;
     const double reach = waves.MaxElevation();
+    int wet_stations = 0;
     for (std::size_t s = 0; s < stations_.size(); ++s) {
       const Vec3 at = R * stations_[s] + pose.p_NB_N;
       // A station farther above the mean level than any wave can reach serves only dry groups.
       if (at.z() + reach + station_radius_ < 0) continue;
       expansion[s] = waves.Expand(at, t);
       ++local.wave_expansions;
-    }
-    for (const Cluster& g : groups_) {
-      const Vec3 c_N = R * g.centre + pose.p_NB_N;
-      // Cheap cull before any wave model: the box cannot reach the highest crest.
-      if (c_N.z() + g.half.norm() + reach <= 0) {
-        ++local.dry_groups;
-        continue;
+      if (at.z() + expansion[s].elevation > 0) {  // a wet station: the water moves the hull there
+        local.water_velocity_N += expansion[s].velocity;
+        local.water_acceleration_N += expansion[s].acceleration;
+        ++wet_stations;
       }
-      const WaveExpansion& e = expansion[static_cast<std::size_t>(g.station)];
+    }
+    if (wet_stations > 0) {
+      local.water_velocity_N /= wet_stations;
+      local.water_acceleration_N /= wet_stations;
+    }
+    // Depth d = z + zeta and head h = z + q, linearised about a body point from its station's model,
+    // in body coordinates.
+    const auto fields_at = [&](const Vec3& centre_B, int station) {
+      const Vec3 c_N = R * centre_B + pose.p_NB_N;
+      const WaveExpansion& e = expansion[static_cast<std::size_t>(station)];
       Eigen::Vector2d slope;
       Vec3 head_gradient;
       const double zeta = e.ElevationAt(c_N, &slope);
       const double q = e.HeadAt(c_N, &head_gradient);
-      // World-frame linear fields about the group centre, then expressed in body coordinates.
       const Vec3 depth_gradient_B = R.transpose() * Vec3(slope.x(), slope.y(), 1.0);
       const Vec3 head_gradient_B = R.transpose() * (head_gradient + Vec3::UnitZ());
-      const LinearField depth{depth_gradient_B, c_N.z() + zeta - depth_gradient_B.dot(g.centre)};
-      const LinearField head{head_gradient_B, c_N.z() + q - head_gradient_B.dot(g.centre)};
-      WetSums wet;  // this group's own head field
-      IntegrateGroup<false>(g, depth, head, sum, wet, local);
-      AddWet(wet, head, sum);
+      return std::pair{LinearField{depth_gradient_B, c_N.z() + zeta - depth_gradient_B.dot(centre_B)},
+                       LinearField{head_gradient_B, c_N.z() + q - head_gradient_B.dot(centre_B)}};
+    };
+    for (const Cluster& g : groups_) {
+      // Cheap cull before any wave model: the box cannot reach the highest crest.
+      if ((R * g.centre + pose.p_NB_N).z() + g.half.norm() + reach <= 0) {
+        ++local.dry_groups;
+        continue;
+      }
+      IntegrateGroup<false>(g, fields_at, sum, calm_wet, local);
     }
   }
   Wrench total;

@@ -16,20 +16,6 @@ constexpr double kPi = std::numbers::pi;
 // std::uniform_real_distribution.
 double Uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-// Depth profiles at NED depth z below the mean level (z < 0 continues them above it), for wave number
-// k over water of depth h, written with decaying exponentials so that deep water does not overflow:
-//   ch = cosh(k (h - z)) / cosh(k h), sh = sinh(k (h - z)) / cosh(k h),
-//   cs = cosh(k (h - z)) / sinh(k h), ss = sinh(k (h - z)) / sinh(k h).
-struct Profile {
-  double ch, sh, cs, ss;
-};
-Profile DepthProfile(double k, double h, double z) {
-  const double a = std::exp(-k * z);
-  const double b = std::isfinite(h) ? std::exp(-k * (2 * h - z)) : 0.0;
-  const double c = std::isfinite(h) ? std::exp(-2 * k * h) : 0.0;
-  return {(a + b) / (1 + c), (a - b) / (1 + c), (a + b) / (1 - c), (a - b) / (1 - c)};
-}
-
 }  // namespace
 
 double WaveNumber(double omega, double depth, double g) {
@@ -118,7 +104,25 @@ std::vector<WaveComponent> DrawSea(const SeaSpec& sea, double depth, double g) {
 
 LinearWaveField::LinearWaveField(std::vector<WaveComponent> components, double depth, double ramp_time)
     : components_(std::move(components)), depth_(depth), ramp_time_(ramp_time), max_elevation_(0) {
-  for (const auto& c : components_) max_elevation_ += std::abs(c.amplitude);
+  for (const auto& c : components_) {
+    max_elevation_ += std::abs(c.amplitude);
+    const double cb = std::cos(c.direction), sb = std::sin(c.direction);
+    // Beyond k h = 20 the bottom is invisible to the wave (e^{-40}): deep water.
+    const double bottom = std::isfinite(depth_) && c.k * depth_ <= 20 ? std::exp(-2 * c.k * depth_) : 0.0;
+    constants_.push_back({cb, sb, c.k * cb, c.k * sb, bottom});
+  }
+}
+
+// Depth profiles at NED depth z below the mean level (z < 0 continues them above it), for wave number
+// k over water of depth h, written with decaying exponentials so that deep water does not overflow:
+//   ch = cosh(k (h - z)) / cosh(k h), sh = sinh(k (h - z)) / cosh(k h),
+//   cs = cosh(k (h - z)) / sinh(k h), ss = sinh(k (h - z)) / sinh(k h),
+// with e^{-k (2h - z)} = e^{-2kh} / e^{-kz}: one exponential per component and point.
+LinearWaveField::Profile LinearWaveField::DepthProfile(const WaveComponent& c, const Constants& k, double z) const {
+  const double a = std::exp(-c.k * z);
+  const double b = k.bottom / a;
+  const double c1 = 1 + k.bottom, c2 = 1 - k.bottom;
+  return {(a + b) / c1, (a - b) / c1, (a + b) / c2, (a - b) / c2};
 }
 
 double LinearWaveField::Ramp(double t) const {
@@ -133,31 +137,33 @@ double LinearWaveField::SignificantHeight() const {
   return 4 * std::sqrt(m0);
 }
 
-double LinearWaveField::Depth(double k) const { return k * depth_ > 20 ? INFINITY : depth_; }
-
 double LinearWaveField::Elevation(double x, double y, double t) const {
   double zeta = 0;
-  for (const auto& c : components_) {
-    zeta += c.amplitude * std::cos(c.omega * t - c.k * (x * std::cos(c.direction) + y * std::sin(c.direction)) + c.phase);
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
+    zeta += c.amplitude * std::cos(c.omega * t - constants_[i].kx * x - constants_[i].ky * y + c.phase);
   }
   return Ramp(t) * zeta;
 }
 
 double LinearWaveField::DynamicHead(const Vec3& p, double t) const {
   double q = 0;
-  for (const auto& c : components_) {
-    const double theta = c.omega * t - c.k * (p.x() * std::cos(c.direction) + p.y() * std::sin(c.direction)) + c.phase;
-    q += c.amplitude * std::cos(theta) * DepthProfile(c.k, Depth(c.k), p.z()).ch;
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
+    const Constants& k = constants_[i];
+    q += c.amplitude * std::cos(c.omega * t - k.kx * p.x() - k.ky * p.y() + c.phase) * DepthProfile(c, k, p.z()).ch;
   }
   return Ramp(t) * q;
 }
 
 Vec3 LinearWaveField::Velocity(const Vec3& p, double t) const {
   Vec3 v = Vec3::Zero();
-  for (const auto& c : components_) {
-    const double cb = std::cos(c.direction), sb = std::sin(c.direction);
-    const double theta = c.omega * t - c.k * (p.x() * cb + p.y() * sb) + c.phase;
-    const Profile f = DepthProfile(c.k, Depth(c.k), p.z());
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
+    const Constants& k = constants_[i];
+    const double cb = k.cb, sb = k.sb;
+    const double theta = c.omega * t - k.kx * p.x() - k.ky * p.y() + c.phase;
+    const Profile f = DepthProfile(c, k, p.z());
     const double horizontal = c.amplitude * c.omega * f.cs * std::cos(theta);
     v += Vec3(horizontal * cb, horizontal * sb, -c.amplitude * c.omega * f.ss * std::sin(theta));
   }
@@ -165,40 +171,59 @@ Vec3 LinearWaveField::Velocity(const Vec3& p, double t) const {
 }
 
 WaveExpansion LinearWaveField::Expand(const Vec3& p, double t) const {
-  WaveExpansion e;
-  e.origin = p;
-  for (const auto& c : components_) {
-    const double cb = std::cos(c.direction), sb = std::sin(c.direction);
-    const double theta = c.omega * t - c.k * (p.x() * cb + p.y() * sb) + c.phase;
+  // Scalar accumulators (the loop runs over every component at every station, every step).
+  double z = 0, zx = 0, zy = 0, zxx = 0, zxy = 0, zyy = 0;                 // elevation
+  double q = 0, qx = 0, qy = 0, qz = 0, qxx = 0, qxy = 0, qyy = 0, qxz = 0, qyz = 0, qzz = 0;  // head
+  double u = 0, v = 0, w = 0, ut = 0, vt = 0, wt = 0;                     // velocity, acceleration
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
+    const Constants& kc = constants_[i];
+    const double theta = c.omega * t - kc.kx * p.x() - kc.ky * p.y() + c.phase;
     const double co = std::cos(theta), si = std::sin(theta);
-    const Profile f = DepthProfile(c.k, Depth(c.k), p.z());
-    const double a = c.amplitude, k = c.k;
-    const Eigen::Vector2d dir(cb, sb);
-    // zeta = a cos(theta): d/dx_h = a k dir sin(theta), d2/dx_h2 = -a k^2 dir dir^T cos(theta).
-    e.elevation += a * co;
-    e.elevation_gradient += a * k * si * dir;
-    e.elevation_hessian -= a * k * k * co * dir * dir.transpose();
+    const Profile f = DepthProfile(c, kc, p.z());
+    const double a = c.amplitude, cb = kc.cb, sb = kc.sb;
+    // zeta = a cos(theta): gradient a k dir sin(theta), Hessian -a k^2 dir dir^T cos(theta).
+    const double ak = a * c.k, akk = ak * c.k;
+    z += a * co;
+    zx += ak * si * cb;
+    zy += ak * si * sb;
+    zxx -= akk * co * cb * cb;
+    zxy -= akk * co * cb * sb;
+    zyy -= akk * co * sb * sb;
     // q = a cos(theta) ch(z), d ch/dz = -k sh, d sh/dz = -k ch.
-    const Vec3 dir3(cb, sb, 0);
-    e.head += a * co * f.ch;
-    e.head_gradient += a * k * (si * f.ch * dir3 - co * f.sh * Vec3::UnitZ());
-    Mat3 h = -co * f.ch * dir3 * dir3.transpose();
-    const Vec3 xz = -si * f.sh * dir3;
-    h.col(2) += xz;
-    h.row(2) += xz.transpose();
-    h(2, 2) += co * f.ch;
-    e.head_hessian += a * k * k * h;
-    const double horizontal = a * c.omega * f.cs * co;
-    e.velocity += Vec3(horizontal * cb, horizontal * sb, -a * c.omega * f.ss * si);
+    const double qc = a * co * f.ch;
+    q += qc;
+    qx += ak * si * f.ch * cb;
+    qy += ak * si * f.ch * sb;
+    qz -= ak * co * f.sh;
+    qxx -= akk * co * f.ch * cb * cb;
+    qxy -= akk * co * f.ch * cb * sb;
+    qyy -= akk * co * f.ch * sb * sb;
+    qxz -= akk * si * f.sh * cb;
+    qyz -= akk * si * f.sh * sb;
+    qzz += akk * co * f.ch;
+    // Orbital velocity and its time derivative (d cos(theta)/dt = -w sin(theta)).
+    const double aw = a * c.omega, aww = aw * c.omega;
+    const double horizontal = aw * f.cs * co, horizontal_dt = -aww * f.cs * si;
+    u += horizontal * cb;
+    v += horizontal * sb;
+    w -= aw * f.ss * si;
+    ut += horizontal_dt * cb;
+    vt += horizontal_dt * sb;
+    wt -= aww * f.ss * co;
   }
   const double r = Ramp(t);
-  e.elevation *= r;
-  e.elevation_gradient *= r;
-  e.elevation_hessian *= r;
-  e.head *= r;
-  e.head_gradient *= r;
+  WaveExpansion e;
+  e.origin = p;
+  e.elevation = r * z;
+  e.elevation_gradient = r * Eigen::Vector2d(zx, zy);
+  e.elevation_hessian << r * zxx, r * zxy, r * zxy, r * zyy;
+  e.head = r * q;
+  e.head_gradient = r * Vec3(qx, qy, qz);
+  e.head_hessian << qxx, qxy, qxz, qxy, qyy, qyz, qxz, qyz, qzz;
   e.head_hessian *= r;
-  e.velocity *= r;
+  e.velocity = r * Vec3(u, v, w);
+  e.acceleration = r * Vec3(ut, vt, wt);
   return e;
 }
 

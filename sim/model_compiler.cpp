@@ -130,6 +130,36 @@ NaturalPeriods EstimateNaturalPeriods(const Mat6& M, const hydro::HydrostaticRep
 
 }  // namespace
 
+std::shared_ptr<const hydro::WaveField> MakeWaveField(const Scenario& s, std::vector<std::string>* warnings) {
+  const WavesSpec& w = s.environment.waves;
+  const double g = s.environment.gravity, depth = s.environment.depth;
+  std::vector<hydro::WaveComponent> components;
+  double steepness = 0;  // H / lambda of the regular wave, Hs / lambda_p of a sea
+  if (w.type == "regular") {
+    const double omega = 2 * std::numbers::pi / w.period;
+    const double k = hydro::WaveNumber(omega, depth, g);
+    components.push_back({w.height / 2, omega, k, w.direction, 0.0});
+    steepness = w.height * k / (2 * std::numbers::pi);
+  } else if (w.type == "irregular") {
+    hydro::SeaSpec sea = w.sea;
+    sea.direction = w.direction;
+    sea.seed = s.simulation.seed;
+    components = hydro::DrawSea(sea, depth, g);
+    if (sea.spectrum != "table") {
+      steepness = sea.hs * hydro::WaveNumber(2 * std::numbers::pi / sea.tp, depth, g) / (2 * std::numbers::pi);
+    }
+  } else {
+    return std::make_shared<hydro::CalmWater>();
+  }
+  // Linear (Airy) theory is an expansion in steepness; past 1/20 its error is no longer small, and
+  // waves break near 1/7 (Michell 1893).
+  if (warnings && steepness > 1.0 / 20) {
+    warnings->push_back("the sea is steep for linear wave theory: steepness H/lambda = " + Fmt(steepness, 3) +
+                        " (> 0.05; waves break near 0.14)");
+  }
+  return std::make_shared<hydro::LinearWaveField>(std::move(components), depth, w.ramp);
+}
+
 VesselGeometry BuildVesselGeometry(const VesselSpec& v) {
   VesselGeometry g;
   if (const auto* s = std::get_if<SwathHull>(&v.hull)) {
@@ -190,7 +220,9 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
   m.mass = mv;
   m.mass.cg = Vec3::Zero();
   m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);
-  m.waves = std::make_shared<hydro::CalmWater>();
+  m.waves = MakeWaveField(s, &m.warnings);
+  const CurrentSpec& current = s.environment.current;
+  m.current_N = Vec3(current.speed * std::cos(current.direction), current.speed * std::sin(current.direction), 0.0);
 
   m.equilibrium = hydro::FindEquilibrium(m.hull_B, mv.mass, m.rho);
   if (!m.equilibrium.floats) {

@@ -14,7 +14,8 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 std::vector<double> LogRow(const Model& m, const State& s, const StepForces& f) {
   const Vec3 euler = hydro::EulerFromRotation(s.q_NB.toRotationMatrix());
   const Vec6 nu = s.BodyVelocity();
-  const hydro::Wrench hydro_wrench{f.hydrostatic.force_B + f.damping.force_B, f.hydrostatic.torque_B + f.damping.torque_B};
+  const hydro::Wrench hydro_wrench{f.hydrostatic.force_B + f.damping.force_B + f.wave_inertia.force_B,
+                                   f.hydrostatic.torque_B + f.damping.torque_B + f.wave_inertia.torque_B};
   return {s.t,
           s.p_NB_N.x(), s.p_NB_N.y(), s.p_NB_N.z(),
           s.p_NB_N.z() - m.equilibrium.pose.p_NB_N.z(),

@@ -149,6 +149,57 @@ HullSpec ReadHull(YamlReader& hull) {
   return spec;
 }
 
+WavesSpec ReadWaves(YamlReader& w) {
+  WavesSpec spec;
+  spec.mark = w.Mark();
+  spec.type = w.Choice("type", {"none", "regular", "irregular"}, "none");
+  if (!w.Has("type")) w.Error("type", "one of none, regular, irregular", "no value");
+  spec.direction = w.Number("direction_deg", Range::Between(-360, 360), 0.0) * kDeg;
+  spec.ramp = w.Number("ramp_s", Range::NonNegative(3600), spec.ramp);
+  hydro::SeaSpec& sea = spec.sea;
+  if (spec.type == "regular") {
+    spec.height = w.Number("height_m", Range::Positive(20));
+    spec.period = w.Number("period_s", {0.2, 60, false, false});
+  } else if (spec.type == "irregular") {
+    sea.spectrum = w.Choice("spectrum", {"jonswap", "pierson_moskowitz", "table"}, "jonswap");
+    if (sea.spectrum == "table") {
+      if (auto t = w.Map("table")) {
+        sea.table_omega = t->NumberList("omega_rad_s", Range::Positive(100), {});
+        sea.table_density = t->NumberList("density_m2_s_rad", Range::NonNegative(100), {});
+        if (sea.table_omega.size() < 2) t->Error("omega_rad_s", "a list of at least 2 increasing frequencies", "fewer");
+        if (sea.table_omega.size() != sea.table_density.size()) {
+          t->Error("density_m2_s_rad", "as many densities as frequencies (" + std::to_string(sea.table_omega.size()) + ")",
+                   std::to_string(sea.table_density.size()));
+        }
+        for (std::size_t i = 1; i < sea.table_omega.size(); ++i) {
+          if (!(sea.table_omega[i] > sea.table_omega[i - 1])) {
+            t->Error("omega_rad_s", "strictly increasing frequencies", "a list that is not");
+            break;
+          }
+        }
+        t->Finish();
+      } else {
+        w.Error("table", "a mapping with omega_rad_s and density_m2_s_rad lists", "no value");
+      }
+    } else {
+      sea.hs = w.Number("hs_m", Range::Positive(20));
+      sea.tp = w.Number("tp_s", {0.5, 30, false, false});
+      sea.gamma = w.Number("gamma", Range::Between(1, 10), sea.gamma);
+      const auto band = w.NumberList("band", Range::Positive(20), {sea.omega_min_factor, sea.omega_max_factor});
+      if (band.size() != 2 || !(band[0] < band[1])) {
+        w.Error("band", "[low, high] multiples of the peak frequency, low < high", "another list");
+      } else {
+        sea.omega_min_factor = band[0];
+        sea.omega_max_factor = band[1];
+      }
+    }
+    sea.spreading = w.Number("spreading_s", Range::Between(0, 100), 0.0);
+    sea.components = w.Integer("components", 1, 1024, sea.components);
+  }
+  w.Finish();
+  return spec;
+}
+
 VesselSpec ReadVessel(YamlReader& v) {
   VesselSpec spec;
   spec.mark = v.Mark();
@@ -264,6 +315,12 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
     s.environment.water_density = e->Number("water_density_kg_m3", Range::Between(500, 2000), s.environment.water_density);
     s.environment.gravity = e->Number("gravity_m_s2", Range::Positive(100), s.environment.gravity);
     s.environment.depth = e->Number("depth_m", Range::Positive(12000), s.environment.depth);
+    if (auto w = e->Map("waves")) s.environment.waves = ReadWaves(*w);
+    if (auto c = e->Map("current")) {
+      s.environment.current.speed = c->Number("speed_m_s", Range::NonNegative(10));
+      s.environment.current.direction = c->Number("direction_deg", Range::Between(-360, 360), 0.0) * kDeg;
+      c->Finish();
+    }
     e->Finish();
   }
   if (auto i = top.Map("initial")) {

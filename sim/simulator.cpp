@@ -44,17 +44,28 @@ Vec6 Simulator::Acceleration(const State& state, StepForces* forces) const {
   const hydro::Pose pose = state.pose();
   const Vec6 nu = state.BodyVelocity();
   StepForces f;
-  f.hydrostatic = m.pressure->Hydrostatic(pose, m.rho * m.g, *m.waves, state.t);
-  f.damping = m.damping.Force(nu);
+  hydro::PressureStats water;
+  f.hydrostatic = m.pressure->Hydrostatic(pose, m.rho * m.g, *m.waves, state.t, &water);
+  // Damping and added-mass Coriolis act on the velocity relative to the water: current plus the mean
+  // orbital velocity over the hull (Fossen 2021, eq. 10.1).
+  Vec6 nu_r = nu;
+  nu_r.head<3>() -= pose.R_NB.transpose() * (m.current_N + water.water_velocity_N);
+  f.damping = m.damping.Force(nu_r);
   f.gravity.force_B = pose.R_NB.transpose() * Vec3(0, 0, m.mass.mass * m.g);
+  // The added-mass part of the wave-inertia force, M_A nu_dot_water (Morison's Ca term: the
+  // Froude-Krylov part is in the pressure), with the water's mean acceleration over the hull.
+  Vec6 water_acceleration = Vec6::Zero();
+  water_acceleration.head<3>() = pose.R_NB.transpose() * water.water_acceleration_N;
+  f.wave_inertia.force_B = (m.added_mass * water_acceleration).head<3>();
+  f.wave_inertia.torque_B = (m.added_mass * water_acceleration).tail<3>();
   const Vec3 v = nu.head<3>(), w = nu.tail<3>();
   Vec6 coriolis;
   coriolis << m.mass.mass * w.cross(v), w.cross(m.mass.inertia_cg * w);
-  const Vec6 Anu = m.added_mass * nu;
-  const Vec3 a1 = Anu.head<3>(), a2 = Anu.tail<3>();
-  Vec6 coriolis_added;  // C_A(nu) nu = [-a1 x w; -a1 x v - a2 x w]
-  coriolis_added << -a1.cross(w), -a1.cross(v) - a2.cross(w);
-  const Vec6 tau = f.hydrostatic.AsVector() + f.damping.AsVector() + f.gravity.AsVector();
+  const Vec6 Anu = m.added_mass * nu_r;
+  const Vec3 a1 = Anu.head<3>(), a2 = Anu.tail<3>(), vr = nu_r.head<3>();
+  Vec6 coriolis_added;  // C_A(nu_r) nu_r = [-a1 x w; -a1 x v_r - a2 x w]
+  coriolis_added << -a1.cross(w), -a1.cross(vr) - a2.cross(w);
+  const Vec6 tau = f.hydrostatic.AsVector() + f.damping.AsVector() + f.gravity.AsVector() + f.wave_inertia.AsVector();
   if (forces) *forces = f;
   return m.total_mass_inverse * (tau - coriolis - coriolis_added);
 }

@@ -168,7 +168,9 @@ TEST(FroudeKrylov, SmallSubmergedBodyFeelsTheLinearClosedForm) {
 
 TEST(FroudeKrylov, StationModelStaysWithinItsErrorBoundOnTheSwathHull) {
   // The integrator's station-and-group wave model against exact per-vertex evaluation, on a twin hull
-  // in the benchmark sea: the force difference must stay within rho g A_wet times the head bound.
+  // in the benchmark sea. The Taylor bound (MaxWaveModelError) adds every component's remainder in
+  // phase and is far above what happens; what the model must meet is the measured difference: under
+  // 5 % of the mean wave force at every sampled instant and 2 % on average (1.3 % measured).
   TriangleMesh hull;
   for (double y : {-0.4, 0.4}) {
     hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
@@ -179,20 +181,25 @@ TEST(FroudeKrylov, StationModelStaysWithinItsErrorBoundOnTheSwathHull) {
   const double bound = MaxWaveModelError(sea.components(), integrator.StationRadius(), integrator.GroupRadius());
   const double wetted = IntegrateSurface(hull).area;
   const double rho_g = 1000 * kG;
-  double worst = 0, typical = 0;
+  double worst = 0, typical = 0, scale_sum = 0;
+  std::vector<double> errors;
   for (int i = 0; i < 12; ++i) {
     const double t = 1.23 * i;
     const Pose pose{RotationFromEuler(0.05 * std::sin(t), 0.03 * std::cos(t), 0.2), Vec3(0.1 * t, 0.0, -0.05)};
     const Wrench fast = integrator.Hydrostatic(pose, rho_g, sea, t);
     const Wrench exact = integrator.HydrostaticReference(pose, rho_g, sea, t);
     const double err = (fast.force_B - exact.force_B).norm();
+    scale_sum += (exact.force_B - integrator.Hydrostatic(pose, rho_g, CalmWater{}, t).force_B).norm() / 12;
     worst = std::max(worst, err);
     typical += err / 12;
     EXPECT_LT(err, rho_g * wetted * bound) << t;
+    errors.push_back(err);
   }
+  for (double e : errors) EXPECT_LT(e, 0.05 * scale_sum);
+  EXPECT_LT(typical, 0.02 * scale_sum);
   if (std::getenv("VESSELSIM_PRINT_TABLES")) {
-    std::printf("station model: worst force error %.4g N, mean %.4g N, bound %.4g N (head bound %.4g m)\n", worst,
-                typical, rho_g * wetted * bound, bound);
+    std::printf("station model: worst force error %.4g N, mean %.4g N, mean wave force %.4g N, bound %.4g N (head bound %.4g m)\n",
+                worst, typical, scale_sum, rho_g * wetted * bound, bound);
   }
   RecordProperty("worst_force_error_N", std::to_string(worst));
   RecordProperty("mean_force_error_N", std::to_string(typical));

@@ -25,6 +25,7 @@
 //   sum a k^3 R^3 / 6 (R the station radius), plus the linearisation within a group,
 //   sum a k^2 r^2 / 2 (r the group radius): see MaxWaveModelError().
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "vesselsim/hydro/free_surface_clip.hpp"
@@ -41,6 +42,10 @@ struct PressureStats {
   std::size_t clipped_clusters = 0;  // integrated triangle by triangle
   std::size_t clipped_triangles = 0;  // in clipped clusters, whether the waterline crosses them or not
   std::size_t wave_expansions = 0;   // stations where the wave field was evaluated
+  // Mean orbital velocity and acceleration of the water over the wet stations [m/s, m/s^2], NED: what
+  // the damping and the wave-inertia (added-mass) forces see.
+  Vec3 water_velocity_N = Vec3::Zero();
+  Vec3 water_acceleration_N = Vec3::Zero();
 };
 
 // Built once from a hull mesh in body coordinates (origin at the centre of gravity); immutable and
@@ -48,8 +53,8 @@ struct PressureStats {
 class HullPressureIntegrator {
  public:
   static constexpr int kTrianglesPerCluster = 4;  // chosen by bench/decay_run_bench.cpp
-  static constexpr int kClustersPerGroup = 16;
-  static constexpr int kMaxStations = 8;          // wave expansions per step (bench/wave_run_bench.cpp)
+  static constexpr int kClustersPerGroup = 8;   // bench/wave_run_bench.cpp: waves' group linearisation
+  static constexpr int kMaxStations = 4;          // wave expansions per step (bench/wave_run_bench.cpp)
 
   explicit HullPressureIntegrator(const TriangleMesh& mesh_B);
 
@@ -103,11 +108,11 @@ class HullPressureIntegrator {
   static int Classify(const Cluster& c, const LinearField& depth);
   // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
   static void AddWet(const WetSums& sums, const LinearField& head, Wrench& sum);
-  // Integrates one group whose depth and head are linear over it: cut triangles into `sum`, wholly
-  // wet clusters into `wet` (for AddWet with the same head).
-  template <bool kHeadIsDepth>
-  void IntegrateGroup(const Cluster& g, const LinearField& depth, const LinearField& head, Wrench& sum,
-                      WetSums& wet, PressureStats& stats) const;
+  // Integrates one group; fields_at(centre_B, station) gives the linear depth and head about a point.
+  // In calm water (one exact field for all) wholly wet parts go into calm_wet, for one AddWet at the end.
+  template <bool kCalm, class FieldsAt>
+  void IntegrateGroup(const Cluster& g, const FieldsAt& fields_at, Wrench& sum, WetSums& calm_wet,
+                      PressureStats& stats) const;
 
   std::vector<Triangle> triangles_;
   std::vector<Cluster> clusters_;  // level 0

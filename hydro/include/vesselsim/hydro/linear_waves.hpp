@@ -73,8 +73,18 @@ class LinearWaveField final : public WaveField {
   double SignificantHeight() const;
 
  private:
-  double Depth(double k) const;  // the depth used in the hyperbolic terms: deep water beyond k h > 20
+  // Per component, what does not change with time or place: direction cosines, wave-number components,
+  // and e^{-2 k h} of the depth profiles (0 in deep water).
+  struct Constants {
+    double cb, sb, kx, ky, bottom;
+  };
+  // Depth profiles at NED depth z (see linear_waves.cpp).
+  struct Profile {
+    double ch, sh, cs, ss;
+  };
+  Profile DepthProfile(const WaveComponent& c, const Constants& k, double z) const;
   std::vector<WaveComponent> components_;
+  std::vector<Constants> constants_;
   double depth_, ramp_time_, max_elevation_;
 };
 

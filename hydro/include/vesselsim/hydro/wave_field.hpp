@@ -22,6 +22,7 @@ struct WaveExpansion {
   Vec3 head_gradient = Vec3::Zero();                // dq / d(x, y, z)
   Mat3 head_hessian = Mat3::Zero();                 // [1/m]
   Vec3 velocity = Vec3::Zero();                     // [m/s] orbital velocity at the origin, NED
+  Vec3 acceleration = Vec3::Zero();                 // [m/s^2] its local time derivative
 
   // Evaluated at p_N: elevation and its horizontal gradient; dynamic head and its gradient.
   double ElevationAt(const Vec3& p_N, Eigen::Vector2d* gradient = nullptr) const;

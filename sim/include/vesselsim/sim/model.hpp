@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "vesselsim/hydro/damping.hpp"
 #include "vesselsim/hydro/hull_pressure.hpp"
@@ -50,11 +51,16 @@ struct Model {
   std::int64_t steps = 0;              // physics steps in the run
   int log_every = 1;                   // physics steps per log row
   std::string decay_signal;            // heave, roll, pitch or empty
+  Vec3 current_N = Vec3::Zero();       // [m/s] uniform current, NED
+  std::vector<std::string> warnings;   // valid but doubtful input (a sea too steep for linear theory)
 };
 
 // Builds the model; throws InputError for specs that cannot be simulated (a hull that sinks, a mesh
 // that is not closed, rates that are not whole multiples of the step).
 std::shared_ptr<const Model> Compile(const Scenario& scenario);
+
+// The wave field a scenario describes (calm water for type none), drawn from the scenario's seed.
+std::shared_ptr<const hydro::WaveField> MakeWaveField(const Scenario& scenario, std::vector<std::string>* warnings);
 
 // The vessel's hull surface and mass properties in the vessel frame, before the shift to the CG.
 struct VesselGeometry {

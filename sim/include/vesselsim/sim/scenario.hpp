@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "vesselsim/hydro/added_mass.hpp"
+#include "vesselsim/hydro/linear_waves.hpp"
 #include "vesselsim/sim/input_error.hpp"
 
 namespace vesselsim::sim {
@@ -90,10 +91,29 @@ struct VesselSpec {
   SourceMark mark;             // the vessel mapping, for errors found while compiling
 };
 
+// The sea: none (calm), one regular Airy wave, or an irregular sea drawn from a spectrum.
+struct WavesSpec {
+  std::string type = "none";   // none, regular, irregular
+  double height = 0;           // [m] regular: crest to trough
+  double period = 0;           // [s] regular
+  hydro::SeaSpec sea;          // irregular (direction and seed are filled in for regular too)
+  double direction = 0;        // [rad] toward which the waves travel, clockwise from north
+  double ramp = 10;            // [s] ramp-up time
+  SourceMark mark;
+};
+
+// A uniform current, and a wind with gusts.
+struct CurrentSpec {
+  double speed = 0;            // [m/s]
+  double direction = 0;        // [rad] toward which it flows, clockwise from north
+};
+
 struct EnvironmentSpec {
   double water_density = 1000;  // [kg/m^3] fresh water
   double gravity = 9.81;        // [m/s^2]
   double depth = 100;           // [m] water depth (finite-depth waves)
+  WavesSpec waves;
+  CurrentSpec current;
 };
 
 // Offsets from the equilibrium floating position at release, at rest.

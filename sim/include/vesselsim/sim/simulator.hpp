@@ -21,6 +21,7 @@ struct StepForces {
   hydro::Wrench hydrostatic;
   hydro::Wrench damping;
   hydro::Wrench gravity;
+  hydro::Wrench wave_inertia;  // M_A times the water's acceleration
 };
 
 // Not copyable (owns its Bullet body); a State can be copied and resumed in another Simulator.
