@@ -10,6 +10,7 @@ add_library(vesselsim_sim
   csv_table.cpp
   atomic_file.cpp
   decay_analysis.cpp
+  response_analysis.cpp
   run.cpp)
 target_include_directories(vesselsim_sim PUBLIC include)
 target_link_libraries(vesselsim_sim

@@ -217,6 +217,17 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
   m.hull_B = geometry.hull_V;
   m.hull_B.Transform(Mat3::Identity(), -mv.cg);
   for (const auto& p : m.hull_B.vertices) m.hull_radius = std::max(m.hull_radius, p.norm());
+  // Reported points: the vessel's own, else bow and stern on the centreline at the top of the hull.
+  if (v.points.empty()) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (const auto& p : geometry.hull_V.vertices) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    m.points_B.push_back({"bow", Vec3(hi.x(), 0, lo.z()) - mv.cg});
+    m.points_B.push_back({"stern", Vec3(lo.x(), 0, lo.z()) - mv.cg});
+  }
+  for (const auto& p : v.points) m.points_B.push_back({p.name, p.position - mv.cg});
   m.mass = mv;
   m.mass.cg = Vec3::Zero();
   m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "vesselsim/sim/response_analysis.hpp"
 #include "vesselsim/sim/simulator.hpp"
 
 namespace vesselsim::sim {
@@ -23,7 +24,73 @@ std::vector<double> LogRow(const Model& m, const State& s, const StepForces& f) 
           nu[0], nu[1], nu[2],
           nu[3] * kRadToDeg, nu[4] * kRadToDeg, nu[5] * kRadToDeg,
           hydro_wrench.force_B.x(), hydro_wrench.force_B.y(), hydro_wrench.force_B.z(),
-          hydro_wrench.torque_B.x(), hydro_wrench.torque_B.y(), hydro_wrench.torque_B.z()};
+          hydro_wrench.torque_B.x(), hydro_wrench.torque_B.y(), hydro_wrench.torque_B.z(),
+          m.waves->Elevation(s.p_NB_N.x(), s.p_NB_N.y(), s.t)};
+}
+
+// Time series of a wave run, sampled with the log, for the response statistics.
+struct ResponseRecord {
+  std::vector<double> heave, roll, pitch, elevation;  // [m], [deg], [deg], [m]
+  struct Point {
+    std::vector<double> heave;                       // [m] vertical displacement from equilibrium
+    std::vector<double> acceleration, vertical_acceleration;  // [m/s^2] magnitude, vertical component
+  };
+  std::vector<Point> points;
+
+  void Add(const Model& m, const State& s, const Vec6& nu_dot) {
+    const Mat3 R = s.q_NB.toRotationMatrix();
+    const Vec3 euler = hydro::EulerFromRotation(R) * kRadToDeg;
+    heave.push_back(s.p_NB_N.z() - m.equilibrium.pose.p_NB_N.z());
+    roll.push_back(euler.x() - m.equilibrium.roll * kRadToDeg);
+    pitch.push_back(euler.y() - m.equilibrium.pitch * kRadToDeg);
+    elevation.push_back(m.waves->Elevation(s.p_NB_N.x(), s.p_NB_N.y(), s.t));
+    const Vec6 nu = s.BodyVelocity();
+    const Vec3 v = nu.head<3>(), w = nu.tail<3>();
+    points.resize(m.points_B.size());
+    for (std::size_t i = 0; i < m.points_B.size(); ++i) {
+      const Vec3& r = m.points_B[i].position;
+      // a_P = a_G + alpha x r + w x (w x r), in body axes (a_G = v_dot + w x v), then to NED.
+      const Vec3 a_B = nu_dot.head<3>() + w.cross(v) + nu_dot.tail<3>().cross(r) + w.cross(w.cross(r));
+      const Vec3 a_N = R * a_B;
+      const double z_eq = (m.equilibrium.pose.R_NB * r).z() + m.equilibrium.pose.p_NB_N.z();
+      points[i].heave.push_back((R * r).z() + s.p_NB_N.z() - z_eq);
+      points[i].acceleration.push_back(a_N.norm());
+      points[i].vertical_acceleration.push_back(a_N.z());
+    }
+  }
+};
+
+nlohmann::json ResponseJson(const Model& m, const ResponseRecord& rec, double dt_log, double from_s) {
+  const ResponseStatistics heave = Statistics(rec.heave), roll = Statistics(rec.roll), pitch = Statistics(rec.pitch);
+  nlohmann::json j;
+  j["response"] = {{"heave_significant_m", heave.significant}, {"roll_significant_deg", roll.significant},
+                   {"pitch_significant_deg", pitch.significant}, {"heave_max_m", heave.maximum},
+                   {"roll_max_deg", roll.maximum}, {"pitch_max_deg", pitch.maximum},
+                   {"from_s", from_s}, {"definition", "significant = 2 sqrt(m0) single amplitude; max = max |x - mean|"}};
+  const Spectrum sea = WelchSpectrum(rec.elevation, dt_log);
+  j["sea"] = {{"hs_m", 2 * Statistics(rec.elevation).significant}, {"tp_s", PeakPeriod(sea)}};
+  const Spectrum sh = WelchSpectrum(rec.heave, dt_log), sr = WelchSpectrum(rec.roll, dt_log),
+                 sp = WelchSpectrum(rec.pitch, dt_log);
+  nlohmann::json spectra = {{"frequency_hz", nlohmann::json::array()}, {"elevation_m2_hz", nlohmann::json::array()},
+                            {"heave_m2_hz", nlohmann::json::array()}, {"roll_deg2_hz", nlohmann::json::array()},
+                            {"pitch_deg2_hz", nlohmann::json::array()}};
+  for (std::size_t k = 0; k < sea.frequency_hz.size() && sea.frequency_hz[k] <= 2.0; ++k) {
+    spectra["frequency_hz"].push_back(sea.frequency_hz[k]);
+    spectra["elevation_m2_hz"].push_back(sea.density[k]);
+    spectra["heave_m2_hz"].push_back(sh.density[k]);
+    spectra["roll_deg2_hz"].push_back(sr.density[k]);
+    spectra["pitch_deg2_hz"].push_back(sp.density[k]);
+  }
+  j["spectra"] = spectra;
+  nlohmann::json points = nlohmann::json::object();
+  for (std::size_t i = 0; i < rec.points.size(); ++i) {
+    const ResponseStatistics z = Statistics(rec.points[i].heave);
+    points[m.points_B[i].name] = {{"heave_significant_m", z.significant}, {"heave_max_m", z.maximum},
+                                  {"acceleration_rms_m_s2", Statistics(rec.points[i].acceleration).rms},
+                                  {"vertical_acceleration_rms_m_s2", Statistics(rec.points[i].vertical_acceleration).rms}};
+  }
+  j["points"] = points;
+  return j;
 }
 
 nlohmann::json Vector(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -34,7 +101,7 @@ const std::vector<std::string>& LogColumns() {
   static const std::vector<std::string> columns = {
       "t_s", "x_m", "y_m", "z_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg",
       "u_m_s", "v_m_s", "w_m_s", "p_deg_s", "q_deg_s", "r_deg_s",
-      "fx_hydro_N", "fy_hydro_N", "fz_hydro_N", "mx_hydro_Nm", "my_hydro_Nm", "mz_hydro_Nm"};
+      "fx_hydro_N", "fy_hydro_N", "fz_hydro_N", "mx_hydro_Nm", "my_hydro_Nm", "mz_hydro_Nm", "wave_elevation_m"};
   return columns;
 }
 
@@ -115,9 +182,15 @@ RunResult Run(const Model& model_ref) {
   StepForces forces;
   sim.Acceleration(s, &forces);
   r.log.rows.push_back(LogRow(m, s, forces));
+  const bool waves = !m.waves->IsCalm();
+  const double transient = m.scenario.analysis.transient >= 0 ? m.scenario.analysis.transient
+                                                               : m.scenario.environment.waves.ramp + 10.0;
+  ResponseRecord record;
   while (s.step < m.steps && s.status == RunStatus::kOk) {
     forces = sim.Step(s);
-    if (s.status == RunStatus::kOk && s.step % m.log_every == 0) r.log.rows.push_back(LogRow(m, s, forces));
+    if (s.status != RunStatus::kOk || s.step % m.log_every != 0) continue;
+    r.log.rows.push_back(LogRow(m, s, forces));
+    if (waves && s.t >= transient) record.Add(m, s, sim.Acceleration(s));
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.final_state = s;
@@ -158,6 +231,8 @@ RunResult Run(const Model& model_ref) {
                    {"roll_period_s", m.natural.period_s[1]},
                    {"pitch_period_s", m.natural.period_s[2]}};
   if (r.decay) j["decay"] = DecayJson(*r.decay, m.decay_signal);
+  if (waves && record.heave.size() >= 16) j.update(ResponseJson(m, record, m.log_every * m.dt, transient));
+  if (!m.warnings.empty()) j["warnings"] = m.warnings;
   if (!r.decay_error.empty()) j["decay_error"] = r.decay_error;
   const Vec3 euler = hydro::EulerFromRotation(s.q_NB.toRotationMatrix()) * kRadToDeg;
   j["final"] = {{"t_s", s.t}, {"position_m", Vector(s.p_NB_N)}, {"euler_deg", Vector(euler)}};

@@ -215,6 +215,15 @@ VesselSpec ReadVessel(YamlReader& v) {
     m->Finish();
   }
   for (auto& item : v.MapList("masses")) spec.masses.push_back(ReadMassItem(item, true));
+  for (auto& point : v.MapList("points")) {
+    NamedPoint p;
+    p.name = point.Text("name", "");
+    if (p.name.empty()) point.Error("name", "a name for the point", "no value");
+    if (!point.Has("position_m")) point.Error("position_m", "a list of 3 numbers [x, y, z] in the vessel frame", "no value");
+    p.position = point.Vector3("position_m", Range{}, Vec3::Zero());
+    point.Finish();
+    spec.points.push_back(p);
+  }
   spec.payload_mark = v.MarkOf("payload");
   if (auto p = v.Map("payload")) {
     spec.payload_mark = p->MarkOf("mass_kg");
@@ -345,6 +354,7 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
   if (auto a = top.Map("analysis")) {
     s.analysis.decay = a->Choice("decay", {"auto", "heave", "roll", "pitch", "none"}, s.analysis.decay);
     s.analysis.skip_cycles = a->Integer("skip_cycles", 0, 100, 0);
+    s.analysis.transient = a->Number("transient_s", Range::NonNegative(1e6), -1.0);
     a->Finish();
   }
   top.Finish();

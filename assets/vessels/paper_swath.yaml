@@ -35,6 +35,10 @@ masses:
   - {name: electronics_box, mass_kg: 1.0, position_m: [0.0, 0.0, -0.527], size_m: [0.30, 0.20, 0.12]}
   - {name: ph_probe_casing, mass_kg: 0.15, position_m: [0.40, -0.40, -0.12], size_m: [0.04, 0.04, 0.20]}
   - {name: ec_probe_casing, mass_kg: 0.15, position_m: [-0.40, 0.40, -0.12], size_m: [0.04, 0.04, 0.20]}
+points:              # where the paper measured bow and stern responses, and the pH probe's casing
+  - {name: bow, position_m: [0.45, 0.0, -0.466]}
+  - {name: stern, position_m: [-0.45, 0.0, -0.466]}
+  - {name: sensor_mount, position_m: [0.40, -0.40, -0.02]}
 payload:
   mass_kg: 0.0
   position_m: [0.0, 0.0, -0.517]

@@ -52,6 +52,7 @@ struct Model {
   int log_every = 1;                   // physics steps per log row
   std::string decay_signal;            // heave, roll, pitch or empty
   Vec3 current_N = Vec3::Zero();       // [m/s] uniform current, NED
+  std::vector<NamedPoint> points_B;    // reported points, body frame; bow and stern by default
   std::vector<std::string> warnings;   // valid but doubtful input (a sea too steep for linear theory)
 };
 

@@ -77,8 +77,15 @@ struct DampingSpec {
   hydro::DragCoefficients drag;
 };
 
+// A named point on the vessel whose motion is reported (bow, stern, a sensor mount).
+struct NamedPoint {
+  std::string name;
+  Vec3 position = Vec3::Zero();  // [m] in V
+};
+
 struct VesselSpec {
   std::string name;
+  std::vector<NamedPoint> points;
   HullSpec hull;
   double pvc_density = 1400;   // [kg/m^3] (rigid PVC, ASTM D1784 class 12454: 1.40 g/cm^3)
   double deck_density = 600;   // [kg/m^3] (marine plywood)
@@ -135,6 +142,7 @@ struct OutputSpec {
 struct AnalysisSpec {
   std::string decay = "auto";  // heave, roll, pitch, none, or auto (the DOF of the initial offset)
   int skip_cycles = 0;
+  double transient = -1;       // [s] response statistics start here; < 0: the wave ramp + 10 s
 };
 
 struct Scenario {
