@@ -28,6 +28,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
+find_package(Threads REQUIRED)
 # Double precision Bullet: the float build loses millimetres of heave on a 10 m offset
 # and its forces disagree with our double hydrodynamics (DESIGN.md, conventions).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)

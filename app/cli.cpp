@@ -11,6 +11,7 @@
 #include "vesselsim/sim/csv_table.hpp"
 #include "vesselsim/sim/decay_analysis.hpp"
 #include "vesselsim/sim/model.hpp"
+#include "vesselsim/sim/rao_sweep.hpp"
 #include "vesselsim/sim/run.hpp"
 #include "vesselsim/sim/scenario.hpp"
 
@@ -170,6 +171,54 @@ int DoDecay(const DecayArgs& a, std::ostream& out) {
   return kOk;
 }
 
+// "A:B:N": N periods from A to B inclusive.
+std::vector<double> ParsePeriods(const std::string& text) {
+  double a = 0, b = 0;
+  int n = 0;
+  char c1 = 0, c2 = 0;
+  std::istringstream in(text);
+  in >> a >> c1 >> b >> c2 >> n;
+  if (!in || c1 != ':' || c2 != ':' || !(a > 0) || !(b >= a) || n < 1 || n > 1000 || (n == 1 && b != a)) {
+    throw InputError({{{"command line", 0, 0, "--periods"}, "A:B:N with 0 < A <= B and 1 <= N <= 1000", "'" + text + "'", {}}});
+  }
+  std::vector<double> out;
+  for (int i = 0; i < n; ++i) out.push_back(n == 1 ? a : a + (b - a) * i / (n - 1));
+  return out;
+}
+
+struct RaoArgs {
+  std::string scenario, periods, out_dir;
+  double height = 0.05;
+  bool quiet = false;
+};
+
+int DoRao(const RaoArgs& a, std::ostream& out) {
+  const sim::Scenario scenario = sim::LoadScenario(a.scenario);
+  const std::vector<double> periods = ParsePeriods(a.periods);
+  if (!(a.height > 0 && a.height <= 5)) {
+    throw InputError({{{"command line", 0, 0, "--height"}, "a wave height in (0, 5] m", std::to_string(a.height), {}}});
+  }
+  sim::Compile(scenario);  // bad input is reported before any run
+  sim::RaoOptions options;
+  options.wave_height = a.height;
+  const auto rows = sim::RaoSweep(scenario, periods, options);
+  const std::string dir = a.out_dir.empty() ? (fs::path("runs") / (scenario.name + "_rao")).string() : a.out_dir;
+  fs::create_directories(dir);
+  sim::WriteFileAtomically((fs::path(dir) / "rao.csv").string(), sim::RaoTable(rows).ToText());
+  sim::WriteFileAtomically((fs::path(dir) / "rao.json").string(), sim::RaoJson(rows).dump(2) + "\n");
+  if (!a.quiet) {
+    out << "vesselsim rao: " << scenario.name << ", regular waves of " << a.height << " m\n"
+        << "  period_s  heave_rao  roll_deg/m  pitch_deg/m\n";
+    for (const auto& r : rows) {
+      out << "  " << std::setw(8) << r.period_s << std::setw(11) << r.heave_rao << std::setw(12)
+          << r.roll_rao_deg_per_m << std::setw(13) << r.pitch_rao_deg_per_m << (r.status == "ok" ? "" : "  " + r.status)
+          << "\n";
+    }
+    out << "  wrote " << (fs::path(dir) / "rao.csv").string() << "\n  wrote " << (fs::path(dir) / "rao.json").string() << "\n";
+  }
+  return kOk;
+}
+
 }  // namespace
 
 int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -206,6 +255,14 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
       ->check(CLI::PositiveNumber);
   decay_cmd->add_flag("--json", decay.json, "print JSON");
 
+  RaoArgs rao;
+  auto* rao_cmd = app.add_subcommand("rao", "response amplitude operators by a regular-wave sweep");
+  rao_cmd->add_option("scenario", rao.scenario, "scenario YAML file (its vessel, depth and wave direction)")->required();
+  rao_cmd->add_option("--periods", rao.periods, "A:B:N: N wave periods from A to B seconds")->required();
+  rao_cmd->add_option("--height", rao.height, "regular wave height [m] (default 0.05)");
+  rao_cmd->add_option("-o,--output", rao.out_dir, "output folder (default runs/<scenario name>_rao)");
+  rao_cmd->add_flag("-q,--quiet", rao.quiet, "print nothing on success");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -223,6 +280,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (validate_cmd->parsed()) return DoValidate(validate_path, out);
     if (statics_cmd->parsed()) return DoHydrostatics(statics_path, statics_json, out);
     if (decay_cmd->parsed()) return DoDecay(decay, out);
+    if (rao_cmd->parsed()) return DoRao(rao, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return kBadInput;

@@ -11,8 +11,9 @@ add_library(vesselsim_sim
   atomic_file.cpp
   decay_analysis.cpp
   response_analysis.cpp
+  rao_sweep.cpp
   run.cpp)
 target_include_directories(vesselsim_sim PUBLIC include)
 target_link_libraries(vesselsim_sim
   PUBLIC vesselsim_hydro nlohmann_json::nlohmann_json yaml-cpp
-  PRIVATE PkgConfig::BULLET assimp::assimp vesselsim_warnings)
+  PRIVATE PkgConfig::BULLET assimp::assimp Threads::Threads vesselsim_warnings)
