@@ -32,7 +32,7 @@ Mat6 StripTheoryAddedMass(const std::vector<SlenderCylinder>& cylinders, double 
     const double length = axis.norm();
     if (length <= 0) continue;
     const Vec3 t = axis / length;
-    const double a = ca * rho * std::numbers::pi * c.radius * c.radius;  // per unit length
+    const double a = c.fraction * ca * rho * std::numbers::pi * c.radius * c.radius;  // per unit length
     const Mat3 normal = a * (Mat3::Identity() - t * t.transpose());
     const Vec3 mid = 0.5 * (c.start + c.end);
     for (double s : {-g, g}) {
@@ -59,7 +59,7 @@ Vec6 CrossFlowQuadraticDamping(const std::vector<SlenderCylinder>& cylinders, do
     if (length <= 0) continue;
     const Vec3 t = axis / length;
     const Mat3 normal = Mat3::Identity() - t * t.transpose();
-    const double diameter = 2 * c.radius;
+    const double diameter = 2 * c.radius * c.fraction;  // the immersed projected width
     for (int k = 0; k < kStrips; ++k) {
       const Mat36 H = VelocityJacobian(c.start + axis * ((k + 0.5) / kStrips));
       for (int j = 0; j < 6; ++j) {

@@ -71,7 +71,8 @@ std::vector<int> Partition(const std::vector<Vec3>& points, int count, std::vect
 
 }  // namespace
 
-HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B) {
+HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations)
+    : per_cluster_(stations == kPerCluster) {
   const std::size_t n = mesh_B.triangles.size();
   std::vector<Triangle> unsorted(n);
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
@@ -140,13 +141,31 @@ HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B) {
     }
     groups_.push_back(make(begin, end, lo_g, hi_g, sums));
     group_centres.push_back(groups_.back().centre);
-    group_radius_ = std::max(group_radius_, groups_.back().half.norm());
   }
-  const std::vector<int> label = Partition(group_centres, kMaxStations, stations_);
+  const std::vector<int> label = Partition(group_centres, std::max(1, stations), stations_);
+  // Radii for the error estimate: area-weighted means over the groups, so that one large flat panel
+  // (a deck, usually dry) does not stand for the whole hull.
+  double area = 0;
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     groups_[g].station = label[g];
     const Cluster& grp = groups_[g];
-    station_radius_ = std::max(station_radius_, (grp.centre - stations_[label[g]]).norm() + grp.half.norm());
+    double a = 0;
+    for (std::size_t c = grp.begin; c < grp.end; ++c) {
+      for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) a += triangles_[i].S.norm();
+    }
+    area += a;
+    group_radius_ += a * grp.half.norm();
+    for (std::size_t c = grp.begin; c < grp.end; ++c) {
+      double ac = 0;
+      for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) ac += triangles_[i].S.norm();
+      cluster_radius_ += ac * clusters_[c].half.norm();
+    }
+    station_radius_ += a * ((grp.centre - stations_[label[g]]).norm() + grp.half.norm());
+  }
+  if (area > 0) {
+    group_radius_ /= area;
+    station_radius_ /= area;
+    cluster_radius_ /= area;
   }
 }
 
@@ -284,10 +303,11 @@ Wrench HullPressureIntegrator::Hydrostatic(const Pose& pose, double rho_g, const
     for (const Cluster& g : groups_) IntegrateGroup<true>(g, fields_at, sum, calm_wet, local);
     AddWet(calm_wet, z, sum);
   } else {
-    std::array<WaveExpansion, kMaxStations> expansion;
+    thread_local std::vector<WaveExpansion> expansion;  // scratch, reused from step to step
+    expansion.resize(stations_.size());
     const double reach = waves.MaxElevation();
     int wet_stations = 0;
-    for (std::size_t s = 0; s < stations_.size(); ++s) {
+    for (std::size_t s = 0; s < (per_cluster_ ? 0 : stations_.size()); ++s) {
       const Vec3 at = R * stations_[s] + pose.p_NB_N;
       // A station farther above the mean level than any wave can reach serves only dry groups.
       if (at.z() + reach + station_radius_ < 0) continue;
@@ -317,13 +337,39 @@ Wrench HullPressureIntegrator::Hydrostatic(const Pose& pose, double rho_g, const
       return std::pair{LinearField{depth_gradient_B, c_N.z() + zeta - depth_gradient_B.dot(centre_B)},
                        LinearField{head_gradient_B, c_N.z() + q - head_gradient_B.dot(centre_B)}};
     };
+    // Per-cluster mode: the exact field and its gradient at every cluster's centre, for seas whose
+    // shortest waves are short for the hull's groups.
+    const auto exact_at = [&](const Vec3& centre_B) {
+      const Vec3 c_N = R * centre_B + pose.p_NB_N;
+      const WaveExpansion e = waves.Expand(c_N, t);
+      const Vec3 depth_gradient_B = R.transpose() * Vec3(e.elevation_gradient.x(), e.elevation_gradient.y(), 1.0);
+      const Vec3 head_gradient_B = R.transpose() * (e.head_gradient + Vec3::UnitZ());
+      return std::pair{LinearField{depth_gradient_B, c_N.z() + e.elevation - depth_gradient_B.dot(centre_B)},
+                       LinearField{head_gradient_B, c_N.z() + e.head - head_gradient_B.dot(centre_B)}};
+    };
     for (const Cluster& g : groups_) {
       // Cheap cull before any wave model: the box cannot reach the highest crest.
       if ((R * g.centre + pose.p_NB_N).z() + g.half.norm() + reach <= 0) {
         ++local.dry_groups;
         continue;
       }
-      IntegrateGroup<false>(g, fields_at, sum, calm_wet, local);
+      if (!per_cluster_) {
+        IntegrateGroup<false>(g, fields_at, sum, calm_wet, local);
+        continue;
+      }
+      for (std::size_t ci = g.begin; ci < g.end; ++ci) {
+        const Cluster& c = clusters_[ci];
+        if ((R * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0) {
+          ++local.dry_clusters;
+          continue;
+        }
+        ++local.wave_expansions;
+        const auto [depth, head] = exact_at(c.centre);
+        Cluster single = c;  // a group of one cluster: the same classification and integration
+        single.begin = ci;
+        single.end = ci + 1;
+        IntegrateGroup<false>(single, [&](const Vec3&, int) { return std::pair{depth, head}; }, sum, calm_wet, local);
+      }
     }
   }
   Wrench total;
@@ -369,13 +415,26 @@ Wrench HullPressureIntegrator::HydrostaticReference(const Pose& pose, double rho
   return sum;
 }
 
+namespace {
+double RelativeModelError(double k, double station_radius, double group_radius) {
+  const double kr = k * station_radius, kg = k * group_radius;
+  return std::min(2.0, kr * kr * kr / 6 + kg * kg / 2);
+}
+}  // namespace
+
 double MaxWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius) {
   double bound = 0;
-  for (const auto& c : components) {
-    const double kr = c.k * station_radius, kg = c.k * group_radius;
-    bound += std::abs(c.amplitude) * (kr * kr * kr / 6 + kg * kg / 2);
-  }
+  for (const auto& c : components) bound += std::abs(c.amplitude) * RelativeModelError(c.k, station_radius, group_radius);
   return bound;
+}
+
+double RmsWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius) {
+  double sum = 0;
+  for (const auto& c : components) {
+    const double e = c.amplitude * RelativeModelError(c.k, station_radius, group_radius);
+    sum += 0.5 * e * e;
+  }
+  return std::sqrt(sum);
 }
 
 }  // namespace vesselsim::hydro

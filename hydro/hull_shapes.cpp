@@ -1,6 +1,8 @@
 #include "vesselsim/hydro/hull_shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <numbers>
 
 namespace vesselsim::hydro {
@@ -87,6 +89,61 @@ TriangleMesh MakeBox(const Vec3& center, const Vec3& size, int per_edge) {
   }
   for (const auto& t : mesh.triangles) welded.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
   return welded;
+}
+
+TriangleMesh MakeWigleyHull(double length, double beam, double draft, double depth, double centre_y, int along,
+                            int down) {
+  TriangleMesh mesh;
+  // Vertex (i, j, side): i along x from aft, j up from the keel, side +1 starboard / -1 port. Where the
+  // half-breadth is zero (the ends and the keel) both sides share one centreline vertex.
+  std::vector<int> index(static_cast<std::size_t>((along + 1) * (down + 1) * 2));
+  std::vector<bool> on_centreline;
+  const auto slot = [&](int i, int j, int side) -> int& {
+    return index[static_cast<std::size_t>(((i * (down + 1)) + j) * 2 + (side > 0 ? 1 : 0))];
+  };
+  for (int i = 0; i <= along; ++i) {
+    const double u = 2.0 * i / along - 1.0;  // 2x / L
+    const double x = 0.5 * length * u;
+    for (int j = 0; j <= down; ++j) {
+      const double z = -depth * j / down;                   // vessel frame, up is negative
+      const double zeta = std::max(0.0, draft + z) / draft;  // depth below the waterline / T, 0 above it
+      const double half = 0.5 * beam * (1 - u * u) * (1 - zeta * zeta);
+      if (half <= 1e-12) {
+        slot(i, j, 1) = slot(i, j, -1) = static_cast<int>(mesh.vertices.size());
+        mesh.vertices.emplace_back(x, centre_y, z);
+        on_centreline.push_back(true);
+      } else {
+        for (int side : {1, -1}) {
+          slot(i, j, side) = static_cast<int>(mesh.vertices.size());
+          mesh.vertices.emplace_back(x, centre_y + side * half, z);
+          on_centreline.push_back(false);
+        }
+      }
+    }
+  }
+  // A triangle with all corners on the centreline lies in the centre plane, where the two sides meet
+  // (between the keel and the stem): it is no part of the surface.
+  const auto add = [&](int a, int b, int c) {
+    if (a == b || b == c || a == c) return;
+    if (on_centreline[a] && on_centreline[b] && on_centreline[c]) return;
+    mesh.triangles.push_back({a, b, c});
+  };
+  for (int i = 0; i < along; ++i) {
+    for (int j = 0; j < down; ++j) {
+      // Starboard: along x then up winds outward (+y); port the other way.
+      const int a = slot(i, j, 1), b = slot(i + 1, j, 1), c = slot(i + 1, j + 1, 1), d = slot(i, j + 1, 1);
+      add(a, b, c);
+      add(a, c, d);
+      const int pa = slot(i, j, -1), pb = slot(i + 1, j, -1), pc = slot(i + 1, j + 1, -1), pd = slot(i, j + 1, -1);
+      add(pa, pc, pb);
+      add(pa, pd, pc);
+    }
+    // Deck, facing up (-z).
+    const int p0 = slot(i, down, -1), p1 = slot(i + 1, down, -1), s0 = slot(i, down, 1), s1 = slot(i + 1, down, 1);
+    add(p0, s0, s1);
+    add(p0, s1, p1);
+  }
+  return mesh;
 }
 
 }  // namespace vesselsim::hydro

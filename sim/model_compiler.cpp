@@ -59,6 +59,23 @@ VesselGeometry BuildSwath(const SwathHull& s, const VesselSpec& v) {
   return g;
 }
 
+// Strips of a Wigley demihull for strip theory: half-immersed circles of the local waterline beam.
+void AddWigleyStrips(const WigleyHull& w, double centre_y, std::vector<hydro::SlenderCylinder>& out) {
+  constexpr int kStrips = 20;
+  for (int k = 0; k < kStrips; ++k) {
+    const double x0 = w.length * (static_cast<double>(k) / kStrips - 0.5), x1 = x0 + w.length / kStrips;
+    const double u = (x0 + x1) / w.length;  // 2 x_mid / L
+    hydro::SlenderCylinder c;
+    c.start = Vec3(x0, centre_y, -w.draft);
+    c.end = Vec3(x1, centre_y, -w.draft);
+    c.radius = 0.5 * w.beam * (1 - u * u);
+    c.axial_added_mass = false;
+    c.fraction = 0.5;
+    c.clip_to_waterline = false;
+    out.push_back(c);
+  }
+}
+
 TriangleMesh BuildMeshHull(const MeshHull& m) {
   TriangleMesh mesh = LoadMeshFile(m.path, m.path_mark);
   // FLU -> FRD is a half turn about x.
@@ -98,6 +115,10 @@ std::vector<hydro::SlenderCylinder> WettedCylinders(const std::vector<hydro::Sle
   const Eigen::RowVector3d down = eq.R_NB.row(2);
   const auto depth = [&](const Vec3& r) { return down.dot(r) + eq.p_NB_N.z(); };
   for (auto c : cylinders_B) {
+    if (!c.clip_to_waterline) {
+      out.push_back(c);
+      continue;
+    }
     const double d0 = depth(c.start), d1 = depth(c.end);
     if (d0 <= 0 && d1 <= 0) continue;
     if (d0 > 0 && d1 < 0) c.end = c.start + (c.end - c.start) * (d0 / (d0 - d1));
@@ -126,6 +147,43 @@ NaturalPeriods EstimateNaturalPeriods(const Mat6& M, const hydro::HydrostaticRep
     n.period_s[i] = n.stiffness[i] > 0 ? 2 * std::numbers::pi * std::sqrt(n.inertia[i] / n.stiffness[i]) : 0.0;
   }
   return n;
+}
+
+// The fewest wave stations whose estimated RMS model error is within 0.2 sigma of the sea (sigma its
+// standard deviation); one station per group at the most, with a warning when even that is not enough
+// (a sea whose shortest waves are short for the hull). Against evaluating every component at every
+// vertex, the RMS force error measured on the default SWATH was about a quarter of estimate / sigma:
+// 4 % at 0.17 (benchmark sea, 4 stations), 12 % at 0.54 (Tp 1.5 s chop on a catamaran).
+void ChooseWaveStations(Model& m) {
+  const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m.waves.get());
+  if (!sea) return;
+  m.wave_model_tolerance_m = 0.2 * sea->SignificantHeight() / 4;
+  std::shared_ptr<hydro::HullPressureIntegrator> chosen;
+  double error = 0;
+  for (int stations = hydro::HullPressureIntegrator::kDefaultStations;; stations *= 2) {
+    chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, stations);
+    error = hydro::RmsWaveModelError(sea->components(), chosen->StationRadius(), chosen->GroupRadius());
+    if (error <= m.wave_model_tolerance_m || chosen->StationCount() >= chosen->GroupCount()) break;
+  }
+  if (error > m.wave_model_tolerance_m) {
+    // Short waves for the groups: expand about every cluster (exact to first order within a cluster),
+    // slower in proportion to the number of clusters times the number of components.
+    chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerCluster);
+    error = hydro::RmsWaveModelError(sea->components(), 0.0, chosen->ClusterRadius());
+    m.warnings.push_back("the sea's short waves need the wave field at every hull cluster (" +
+                         std::to_string(chosen->StationCount()) + " points a step): slower");
+  }
+  m.pressure = chosen;
+  m.wave_stations = static_cast<int>(chosen->StationCount());
+  m.wave_model_error_m = error;
+  if (error > m.wave_model_tolerance_m) {
+    double k_max = 0;
+    for (const auto& c : sea->components()) k_max = std::max(k_max, c.k);
+    m.warnings.push_back("the sea's shortest waves (" + Fmt(2 * std::numbers::pi / k_max, 3) +
+                         " m) are short for the hull mesh: estimated RMS error " + Fmt(error, 3) +
+                         " m of pressure head, above the tolerance of " + Fmt(m.wave_model_tolerance_m, 3) +
+                         " m; narrow waves.band or refine the hull mesh");
+  }
 }
 
 }  // namespace
@@ -170,6 +228,20 @@ VesselGeometry BuildVesselGeometry(const VesselSpec& v) {
     g.hull_V = hydro::MakeCylinder(Vec3::Zero(), Vec3(0, 0, -c->height), c->diameter / 2, c->around, c->along);
   } else if (const auto* m = std::get_if<MeshHull>(&v.hull)) {
     g.hull_V = BuildMeshHull(*m);
+  } else if (const auto* w = std::get_if<WigleyHull>(&v.hull)) {
+    g.hull_V = hydro::MakeWigleyHull(w->length, w->beam, w->draft, w->depth, 0.0, w->along, w->down);
+    AddWigleyStrips(*w, 0.0, g.cylinders_V);
+  } else if (const auto* cat = std::get_if<CatamaranHull>(&v.hull)) {
+    const WigleyHull& demi = cat->demihull;
+    for (double side : {-1.0, 1.0}) {
+      g.hull_V.Append(hydro::MakeWigleyHull(demi.length, demi.beam, demi.draft, demi.depth, side * cat->spacing / 2,
+                                            demi.along, demi.down));
+      AddWigleyStrips(demi, side * cat->spacing / 2, g.cylinders_V);
+    }
+    const Vec3 deck_size(cat->deck_length, cat->deck_width, cat->deck_thickness);
+    const Vec3 deck_centre(0, 0, -demi.depth - cat->deck_thickness / 2);
+    g.hull_V.Append(hydro::MakeBox(deck_centre, deck_size, 2));
+    g.mass_V = hydro::SolidBox(v.deck_density * deck_size.prod(), deck_centre, deck_size);
   }
   g.mass_V = VesselMass(v, g.mass_V);
   return g;
@@ -232,6 +304,7 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
   m.mass.cg = Vec3::Zero();
   m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);
   m.waves = MakeWaveField(s, &m.warnings);
+  ChooseWaveStations(m);
   const CurrentSpec& current = s.environment.current;
   m.current_N = Vec3(current.speed * std::cos(current.direction), current.speed * std::sin(current.direction), 0.0);
 

@@ -233,6 +233,10 @@ RunResult Run(const Model& model_ref) {
   if (r.decay) j["decay"] = DecayJson(*r.decay, m.decay_signal);
   if (waves && record.heave.size() >= 16) j.update(ResponseJson(m, record, m.log_every * m.dt, transient));
   if (!m.warnings.empty()) j["warnings"] = m.warnings;
+  if (waves) {
+    j["wave_model"] = {{"stations", m.wave_stations}, {"estimated_rms_error_m", m.wave_model_error_m},
+                       {"tolerance_m", m.wave_model_tolerance_m}};
+  }
   if (!r.decay_error.empty()) j["decay_error"] = r.decay_error;
   const Vec3 euler = hydro::EulerFromRotation(s.q_NB.toRotationMatrix()) * kRadToDeg;
   j["final"] = {{"t_s", s.t}, {"position_m", Vector(s.p_NB_N)}, {"euler_deg", Vector(euler)}};

@@ -108,9 +108,22 @@ SwathHull ReadSwath(YamlReader& hull) {
   return s;
 }
 
+WigleyHull ReadWigley(YamlReader& r) {
+  WigleyHull w;
+  w.length = r.Number("length_m", Range::Positive(1000));
+  w.beam = r.Number("beam_m", Range::Positive(1000));
+  w.draft = r.Number("draft_m", Range::Positive(1000));
+  w.depth = r.Number("depth_m", Range::Positive(1000));
+  w.along = r.Integer("along", 4, 512, w.along);
+  w.down = r.Integer("down", 2, 512, w.down);
+  if (w.draft >= w.depth) r.Error("draft_m", "a design draft below the deck (< depth_m = " + std::to_string(w.depth) + ")",
+                                  std::to_string(w.draft));
+  return w;
+}
+
 HullSpec ReadHull(YamlReader& hull) {
-  const std::string type = hull.Choice("type", {"swath", "box", "cylinder", "mesh"}, "");
-  if (!hull.Has("type")) hull.Error("type", "one of swath, box, cylinder, mesh", "no value");
+  const std::string type = hull.Choice("type", {"swath", "box", "cylinder", "mesh", "wigley", "catamaran"}, "");
+  if (!hull.Has("type")) hull.Error("type", "one of swath, box, cylinder, mesh, wigley, catamaran", "no value");
   HullSpec spec;
   if (type == "swath") {
     spec = ReadSwath(hull);
@@ -127,6 +140,27 @@ HullSpec ReadHull(YamlReader& hull) {
     c.height = hull.Number("height_m", Range::Positive(1000));
     c.around = hull.Integer("around", 8, 512, c.around);
     c.along = hull.Integer("along", 1, 512, c.along);
+    spec = c;
+  } else if (type == "wigley") {
+    spec = ReadWigley(hull);
+  } else if (type == "catamaran") {
+    CatamaranHull c;
+    if (auto d = hull.Map("demihull")) {
+      c.demihull = ReadWigley(*d);
+      d->Finish();
+    } else {
+      hull.Error("demihull", "a mapping with length_m, beam_m, draft_m, depth_m", "no value");
+    }
+    c.spacing = hull.Number("spacing_m", Range::Positive(1000));
+    if (c.spacing <= c.demihull.beam) hull.Error("spacing_m", "demihulls apart (spacing > beam)", std::to_string(c.spacing));
+    if (auto d = hull.Map("deck")) {
+      c.deck_length = d->Number("length_m", Range::Positive(1000));
+      c.deck_width = d->Number("width_m", Range::Positive(1000));
+      c.deck_thickness = d->Number("thickness_m", Range::Positive(1));
+      d->Finish();
+    } else {
+      hull.Error("deck", "a mapping with length_m, width_m, thickness_m", "no value");
+    }
     spec = c;
   } else if (type == "mesh") {
     MeshHull m;

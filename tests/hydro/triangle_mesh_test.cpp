@@ -58,3 +58,20 @@ TEST(TriangleMesh, EulerAnglesRoundTrip) {
 
 }  // namespace
 }  // namespace vesselsim::hydro
+
+namespace vesselsim::hydro {
+namespace {
+
+TEST(TriangleMesh, WigleyHullIsClosedWithItsClosedFormVolume) {
+  // Below the waterline V = int int 2 (B/2)(1 - u^2)(1 - s^2) = (4/9) L B T; above it a wall-sided
+  // prism of waterplane (2/3) L B up to the deck.
+  const double L = 1.2, B = 0.3, T = 0.15, D = 0.35;
+  const TriangleMesh hull = MakeWigleyHull(L, B, T, D, 0.25, 60, 40);
+  EXPECT_TRUE(CheckClosure(hull).closed());
+  const double expected = 4.0 / 9.0 * L * B * T + 2.0 / 3.0 * L * B * (D - T);
+  EXPECT_NEAR(IntegrateVolume(hull).volume, expected, 0.01 * expected);  // facets: second order in 1/n
+  EXPECT_NEAR(IntegrateVolume(hull).first.y() / IntegrateVolume(hull).volume, 0.25, 1e-9);
+}
+
+}  // namespace
+}  // namespace vesselsim::hydro

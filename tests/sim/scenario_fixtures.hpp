@@ -1,10 +1,19 @@
 #pragma once
 // Inline scenarios shared by the sim, regression and CLI suites, so every test reads whole.
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace vesselsim::testing {
 
 inline std::string SourcePath(const std::string& relative) { return std::string(VESSELSIM_SOURCE_DIR) + "/" + relative; }
+
+inline std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 // A 2 x 1 x 0.6 m box of 500 kg floating at 0.25 m draft, CG 0.1 m above the keel, with explicit
 // inertia and added mass so that its natural periods have closed forms.

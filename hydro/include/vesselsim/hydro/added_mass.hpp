@@ -25,6 +25,11 @@ struct SlenderCylinder {
   Vec3 end = Vec3::Zero();    // [m]
   double radius = 0;          // [m]
   bool axial_added_mass = true;  // false for a cylinder that pierces the surface (struts)
+  // Fraction of the section under water: 1 for a submerged cylinder, 1/2 for a strip of a surface
+  // hull taken as a half-immersed circle of its local beam (the infinite-frequency limit of a floating
+  // semicircle, half the deeply submerged circle's added mass). Scales added mass and drag.
+  double fraction = 1.0;
+  bool clip_to_waterline = true;  // the part above the equilibrium waterline is dropped (struts)
 };
 
 // Lamb's longitudinal added-mass coefficient k1 of a prolate spheroid of length L and diameter D.

@@ -54,9 +54,12 @@ class HullPressureIntegrator {
  public:
   static constexpr int kTrianglesPerCluster = 4;  // chosen by bench/decay_run_bench.cpp
   static constexpr int kClustersPerGroup = 8;   // bench/wave_run_bench.cpp: waves' group linearisation
-  static constexpr int kMaxStations = 4;          // wave expansions per step (bench/wave_run_bench.cpp)
+  static constexpr int kDefaultStations = 4;  // wave expansions per step (bench/wave_run_bench.cpp)
+  static constexpr int kPerCluster = 0;       // `stations` value: expand about every cluster instead
 
-  explicit HullPressureIntegrator(const TriangleMesh& mesh_B);
+  // `stations`: how many points the wave field is expanded about; as many as there are groups makes
+  // every group its own station (see ChooseWaveStations in sim/).
+  explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations);
 
   // Pressure wrench about the body origin in body axes. rho_g = water density * gravity [N/m^3].
   Wrench Hydrostatic(const Pose& pose, double rho_g, const WaveField& waves, double t,
@@ -66,9 +69,14 @@ class HullPressureIntegrator {
   Wrench HydrostaticReference(const Pose& pose, double rho_g, const WaveField& waves, double t) const;
 
   std::size_t TriangleCount() const { return triangles_.size(); }
-  // Largest distance from a station to the groups it serves, and from a group's centre to its corners [m].
+  // Area-weighted mean distance from a station to the corners of the groups it serves, and from a
+  // group's centre to its corners [m]: the R and r of the error estimate.
   double StationRadius() const { return station_radius_; }
   double GroupRadius() const { return group_radius_; }
+  std::size_t StationCount() const { return per_cluster_ ? clusters_.size() : stations_.size(); }
+  bool PerCluster() const { return per_cluster_; }
+  double ClusterRadius() const { return cluster_radius_; }
+  std::size_t GroupCount() const { return groups_.size(); }
 
  private:
   struct Triangle {
@@ -118,12 +126,17 @@ class HullPressureIntegrator {
   std::vector<Cluster> clusters_;  // level 0
   std::vector<Cluster> groups_;    // level 1
   std::vector<Vec3> stations_;     // [m] body frame
-  double station_radius_ = 0, group_radius_ = 0;
+  double station_radius_ = 0, group_radius_ = 0, cluster_radius_ = 0;
+  bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
 };
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,
 // in pressure head or elevation [m]: sum a k^3 R^3 / 6 + sum a k^2 r^2 / 2 (Taylor remainders).
+// Per component the relative error of the model is at most e_i = (k R)^3 / 6 + (k r)^2 / 2 (capped at
+// 2); MaxWaveModelError adds a_i e_i as if all were in phase, RmsWaveModelError takes the components'
+// random phases into account: sqrt(sum (a_i e_i)^2 / 2), comparable with the sea's standard deviation.
 struct WaveComponent;
 double MaxWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius);
+double RmsWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius);
 
 }  // namespace vesselsim::hydro

@@ -15,4 +15,11 @@ TriangleMesh MakeCylinder(const Vec3& start, const Vec3& end, double radius, int
 // `per_edge` x `per_edge` quads.
 TriangleMesh MakeBox(const Vec3& center, const Vec3& size, int per_edge = 1);
 
+// A Wigley hull (Wigley 1934; the standard test hull of seakeeping codes): half-breadth
+// y = (B / 2)(1 - (2x / L)^2)(1 - (zeta / T)^2) at depth zeta below the design waterline, wall-sided
+// above it, closed by a flat deck at `depth` above the keel. Vessel frame: keel at z = 0, centred on
+// `centre_y`. `along` and `down` facets along the length and the height.
+TriangleMesh MakeWigleyHull(double length, double beam, double draft, double depth, double centre_y, int along,
+                            int down);
+
 }  // namespace vesselsim::hydro

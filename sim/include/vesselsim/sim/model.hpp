@@ -54,6 +54,10 @@ struct Model {
   Vec3 current_N = Vec3::Zero();       // [m/s] uniform current, NED
   std::vector<NamedPoint> points_B;    // reported points, body frame; bow and stern by default
   std::vector<std::string> warnings;   // valid but doubtful input (a sea too steep for linear theory)
+  // The wave model of the pressure integration: how many stations, and its estimated RMS error in
+  // pressure head against evaluating every component at every vertex (hull_pressure.hpp).
+  int wave_stations = 0;
+  double wave_model_error_m = 0, wave_model_tolerance_m = 0;
 };
 
 // Builds the model; throws InputError for specs that cannot be simulated (a hull that sinks, a mesh

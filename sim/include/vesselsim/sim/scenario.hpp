@@ -48,7 +48,18 @@ struct MeshHull {
   std::string axes = "FLU";  // the file's axes: FLU (x forward, y left, z up) or FRD
   Vec3 offset = Vec3::Zero();  // [m] where the file's origin lies in V
 };
-using HullSpec = std::variant<SwathHull, BoxHull, CylinderHull, MeshHull>;
+// A Wigley monohull (a kayak-like round-bilge form with closed-form geometry).
+struct WigleyHull {
+  double length = 0, beam = 0, draft = 0, depth = 0;  // [m] draft: design waterline above the keel
+  int along = 40, down = 16;
+};
+// Two Wigley demihulls joined by a deck.
+struct CatamaranHull {
+  WigleyHull demihull;
+  double spacing = 0;                                  // [m] centre to centre
+  double deck_length = 0, deck_width = 0, deck_thickness = 0;
+};
+using HullSpec = std::variant<SwathHull, BoxHull, CylinderHull, MeshHull, WigleyHull, CatamaranHull>;
 
 // A point mass (size zero) or a uniform solid box.
 struct MassItem {
