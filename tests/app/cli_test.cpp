@@ -139,6 +139,23 @@ TEST(Cli, ACapsizeEndsWithExit3AndTheMeasuredPartWritten) {
   EXPECT_TRUE(fs::exists(dir / "out" / "log.csv"));
 }
 
+TEST(Cli, RaoWritesTheContractTable) {
+  const fs::path dir = TempDir("rao");
+  const Result r = Cli({"rao", testing::SourcePath("scenarios/box_heave_decay.yaml"), "--periods", "2:8:3", "-o",
+                        dir.string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream csv(dir / "rao.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "period_s,wave_amplitude_m,heave_rao,heave_phase_deg,roll_rao_deg_per_m,roll_phase_deg,"
+                    "pitch_rao_deg_per_m,pitch_phase_deg");
+  const nlohmann::json j = ReadJson(dir / "rao.json");
+  ASSERT_EQ(j["rao"].size(), 3u);
+  EXPECT_DOUBLE_EQ(j["rao"][1]["period_s"].get<double>(), 5.0);
+  EXPECT_EQ(Cli({"rao", testing::SourcePath("scenarios/box_heave_decay.yaml"), "--periods", "8:2:3"}).code, 2);
+  EXPECT_EQ(Cli({"rao", testing::SourcePath("scenarios/box_heave_decay.yaml"), "--periods", "2:8"}).code, 2);
+}
+
 TEST(Cli, UsageErrorsExitWith2) {
   EXPECT_EQ(Cli({}).code, 2);
   EXPECT_EQ(Cli({"run"}).code, 2);
