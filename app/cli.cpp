@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include <filesystem>
+#include <cmath>
 #include <iomanip>
 #include <numbers>
 #include <sstream>
@@ -9,6 +10,7 @@
 
 #include "vesselsim/sim/atomic_file.hpp"
 #include "vesselsim/sim/csv_table.hpp"
+#include "vesselsim/sim/damping_calibration.hpp"
 #include "vesselsim/sim/decay_analysis.hpp"
 #include "vesselsim/sim/model.hpp"
 #include "vesselsim/sim/rao_sweep.hpp"
@@ -219,6 +221,69 @@ int DoRao(const RaoArgs& a, std::ostream& out) {
   return kOk;
 }
 
+struct CalibrateArgs {
+  std::string scenario, signal = "roll", peaks, table_row, out_dir;
+  bool linear_only = false, inertia = false, quiet = false;
+};
+
+sim::MeasuredDecay ReadMeasured(const CalibrateArgs& a) {
+  const auto bad = [](const std::string& flag, const std::string& expected, const std::string& found) {
+    return InputError({{{"command line", 0, 0, flag}, expected, found, {}}});
+  };
+  if (a.peaks.empty() == a.table_row.empty()) {
+    throw bad("--peaks/--table-row", "exactly one of --peaks CSV or --table-row n,first,last,elapsed", "both or neither");
+  }
+  if (!a.table_row.empty()) {
+    std::istringstream in(a.table_row);
+    double n = 0, first = 0, last = 0, elapsed = 0;
+    char c1 = 0, c2 = 0, c3 = 0;
+    in >> n >> c1 >> first >> c2 >> last >> c3 >> elapsed;
+    if (!in || c1 != ',' || c2 != ',' || c3 != ',' || n < 1 || n != std::floor(n) || !(first > last) || !(last > 0) ||
+        !(elapsed > 0)) {
+      throw bad("--table-row", "n,first,last,elapsed with n a whole number >= 1 and first > last > 0, elapsed > 0",
+                "'" + a.table_row + "'");
+    }
+    return sim::FromTableRow(static_cast<int>(n), first, last, elapsed);
+  }
+  const sim::CsvTable t = sim::ReadCsv(a.peaks);
+  if (t.columns.size() < 2 || t.rows.size() < 2) {
+    throw InputError({{{a.peaks, 1, 1, ""}, "a header and at least two rows: time, peak value", "fewer", {}}});
+  }
+  sim::MeasuredDecay m;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    m.peaks.push_back({t.rows[i][0], t.rows[i][1]});
+    m.cycle.push_back(static_cast<int>(i));
+  }
+  return m;
+}
+
+int DoCalibrate(const CalibrateArgs& a, std::ostream& out) {
+  const sim::Scenario scenario = sim::LoadScenario(a.scenario);
+  const sim::MeasuredDecay measured = ReadMeasured(a);
+  sim::CalibrationOptions o;
+  o.signal = a.signal;
+  o.fit_quadratic = !a.linear_only;
+  o.fit_inertia = a.inertia;
+  const sim::CalibrationResult r = sim::CalibrateDamping(scenario, measured, o);
+  const std::string dir = a.out_dir.empty() ? (fs::path("runs") / (scenario.name + "_calibration")).string() : a.out_dir;
+  fs::create_directories(dir);
+  const nlohmann::json j = {{"signal", a.signal}, {"linear", r.linear}, {"quadratic", r.quadratic},
+                            {"added_inertia", r.added_inertia}, {"initial_misfit", r.initial_misfit},
+                            {"final_misfit", r.final_misfit}, {"runs", r.runs}};
+  sim::WriteFileAtomically((fs::path(dir) / "calibration.json").string(), j.dump(2) + "\n");
+  sim::WriteFileAtomically((fs::path(dir) / "damping.yaml").string(), r.yaml);
+  if (!a.quiet) {
+    out << "vesselsim calibrate: " << scenario.name << ", " << a.signal << ", " << r.runs << " runs\n"
+        << "  misfit (RMS of peaks / first peak): " << r.initial_misfit << " before, " << r.final_misfit << " after\n"
+        << r.yaml << "  wrote " << (fs::path(dir) / "damping.yaml").string() << "\n";
+    if (r.linear <= 0 || (o.fit_quadratic && r.quadratic <= 0)) {
+      out << "  note: a coefficient sits at its lower bound 0: the scenario's other damping alone already takes\n"
+             "  the measured decay or more (free it with --linear-only off, or lower the fixed coefficient)\n";
+    }
+  }
+  return kOk;
+}
+
 }  // namespace
 
 int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -263,6 +328,17 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   rao_cmd->add_option("-o,--output", rao.out_dir, "output folder (default runs/<scenario name>_rao)");
   rao_cmd->add_flag("-q,--quiet", rao.quiet, "print nothing on success");
 
+  CalibrateArgs cal;
+  auto* cal_cmd = app.add_subcommand("calibrate", "fit a DOF's damping so the simulated decay matches a measured one");
+  cal_cmd->add_option("scenario", cal.scenario, "scenario YAML file (its vessel)")->required();
+  cal_cmd->add_option("--signal", cal.signal, "heave, roll or pitch")->check(CLI::IsMember({"heave", "roll", "pitch"}));
+  cal_cmd->add_option("--peaks", cal.peaks, "CSV of measured same-sign peaks: time [s], value [m or deg]");
+  cal_cmd->add_option("--table-row", cal.table_row, "n,first,last,elapsed: a row of the paper's Table 1");
+  cal_cmd->add_flag("--linear-only", cal.linear_only, "fit the linear damping only");
+  cal_cmd->add_flag("--inertia", cal.inertia, "fit the added inertia too (matches the period)");
+  cal_cmd->add_option("-o,--output", cal.out_dir, "output folder (default runs/<scenario name>_calibration)");
+  cal_cmd->add_flag("-q,--quiet", cal.quiet, "print nothing on success");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -281,6 +357,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (statics_cmd->parsed()) return DoHydrostatics(statics_path, statics_json, out);
     if (decay_cmd->parsed()) return DoDecay(decay, out);
     if (rao_cmd->parsed()) return DoRao(rao, out);
+    if (cal_cmd->parsed()) return DoCalibrate(cal, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return kBadInput;

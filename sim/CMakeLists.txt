@@ -12,6 +12,7 @@ add_library(vesselsim_sim
   decay_analysis.cpp
   response_analysis.cpp
   rao_sweep.cpp
+  damping_calibration.cpp
   run.cpp)
 target_include_directories(vesselsim_sim PUBLIC include)
 target_link_libraries(vesselsim_sim

@@ -31,7 +31,8 @@ target_link_libraries(vesselsim_sim_tests PRIVATE vesselsim_sim)
 vesselsim_test_suite(vesselsim_regression_tests regression
   sim/free_decay_regression_test.cpp
   sim/paper_tables_test.cpp
-  sim/seakeeping_test.cpp)
+  sim/seakeeping_test.cpp
+  sim/damping_calibration_test.cpp)
 target_link_libraries(vesselsim_regression_tests PRIVATE vesselsim_sim)
 
 vesselsim_test_suite(vesselsim_cli_tests cli
