@@ -9,6 +9,8 @@ add_library(vesselsim_hydro
   free_surface_clip.cpp
   hull_pressure.cpp
   hydrostatics.cpp
-  added_mass.cpp)
+  added_mass.cpp
+  hull_drag.cpp
+  wind.cpp)
 target_include_directories(vesselsim_hydro PUBLIC include)
 target_link_libraries(vesselsim_hydro PUBLIC Eigen3::Eigen PRIVATE vesselsim_warnings)

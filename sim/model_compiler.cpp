@@ -349,9 +349,26 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
         hydro::LinearDampingFromRatio(ds.ratio[i], m.natural.stiffness[i], m.natural.inertia[i]);
     m.damping.linear[free_dofs[i]] = total(free_dofs[i], free_dofs[i]) / ds.time_constant[i];
   }
+  // The other drag models replace the strips' quadratic terms of the DOFs they cover.
+  if (ds.drag_model == "panels") {
+    m.drag_model = Model::DragModel::kPanels;
+    m.panel_drag = std::make_shared<hydro::PanelDrag>(m.hull_B, ds.drag.normal, ds.drag.skin_friction);
+    m.damping.quadratic.setZero();
+  } else if (ds.drag_model == "paper") {
+    m.drag_model = Model::DragModel::kPaper;
+    const hydro::UnderwaterProfile u = hydro::Underwater(m.hull_B, m.equilibrium.pose);
+    m.paper_drag = {ds.drag.skin_friction, u.wetted_area, ds.drag.normal,
+                    u.x_fore > u.x_aft ? u.lateral_area / (u.x_fore - u.x_aft) : 0.0, u.x_aft, u.x_fore};
+    m.damping.quadratic[0] = m.damping.quadratic[1] = m.damping.quadratic[5] = 0;
+  }
   for (int i = 0; i < 6; ++i) {
     if (ds.linear[i]) m.damping.linear[i] = *ds.linear[i];
     if (ds.quadratic[i]) m.damping.quadratic[i] = *ds.quadratic[i];
+  }
+  const WindSpec& ws = s.environment.wind;
+  if (ws.speed > 0) {
+    m.wind = std::make_shared<hydro::Wind>(ws.speed, ws.from, ws.gusts, ws.gust_components, s.simulation.seed);
+    m.dry = hydro::DryArea(m.hull_B, m.equilibrium.pose);
   }
 
   const std::string decay = s.analysis.decay;

@@ -299,6 +299,7 @@ VesselSpec ReadVessel(YamlReader& v) {
                                      "pitch_Nms2_rad2", "yaw_Nms2_rad2"}, Range::NonNegative(1e9));
     }
     if (auto c = d->Map("drag")) {
+      ds.drag_model = c->Choice("model", {"strips", "panels", "paper"}, ds.drag_model);
       ds.drag.normal = c->Number("cd_normal", Range::NonNegative(10), ds.drag.normal);
       ds.drag.axial_end = c->Number("cd_axial_end", Range::NonNegative(10), ds.drag.axial_end);
       ds.drag.skin_friction = c->Number("skin_friction", Range::NonNegative(1), ds.drag.skin_friction);
@@ -359,6 +360,16 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
     s.environment.gravity = e->Number("gravity_m_s2", Range::Positive(100), s.environment.gravity);
     s.environment.depth = e->Number("depth_m", Range::Positive(12000), s.environment.depth);
     if (auto w = e->Map("waves")) s.environment.waves = ReadWaves(*w);
+    if (auto wind = e->Map("wind")) {
+      WindSpec& ws = s.environment.wind;
+      ws.speed = wind->Number("speed_m_s", Range::NonNegative(60));
+      ws.from = wind->Number("from_deg", Range::Between(-360, 360), 0.0) * kDeg;
+      ws.gusts = wind->Choice("gusts", {"harris", "none"}, "harris") == "harris";
+      ws.gust_components = wind->Integer("gust_components", 1, 1024, ws.gust_components);
+      ws.air_density = wind->Number("air_density_kg_m3", {0.5, 2.0, false, false}, ws.air_density);
+      ws.cd = wind->Number("cd", Range::NonNegative(5), ws.cd);
+      wind->Finish();
+    }
     if (auto c = e->Map("current")) {
       s.environment.current.speed = c->Number("speed_m_s", Range::NonNegative(10));
       s.environment.current.direction = c->Number("direction_deg", Range::Between(-360, 360), 0.0) * kDeg;

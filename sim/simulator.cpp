@@ -51,6 +51,17 @@ Vec6 Simulator::Acceleration(const State& state, StepForces* forces) const {
   Vec6 nu_r = nu;
   nu_r.head<3>() -= pose.R_NB.transpose() * (m.current_N + water.water_velocity_N);
   f.damping = m.damping.Force(nu_r);
+  if (m.drag_model == Model::DragModel::kPanels) {
+    const double surface_z = -m.waves->Elevation(pose.p_NB_N.x(), pose.p_NB_N.y(), state.t);
+    f.damping += m.panel_drag->Force(pose, nu_r, m.rho, surface_z);
+  } else if (m.drag_model == Model::DragModel::kPaper) {
+    f.damping += m.paper_drag.Force(nu_r, m.rho);
+  }
+  if (m.wind) {
+    const Vec3 air_B = pose.R_NB.transpose() * m.wind->Velocity(state.t) - nu.head<3>();
+    const WindSpec& ws = m.scenario.environment.wind;
+    f.wind = hydro::WindLoad(m.dry, air_B, ws.air_density, ws.cd);
+  }
   f.gravity.force_B = pose.R_NB.transpose() * Vec3(0, 0, m.mass.mass * m.g);
   // The added-mass part of the wave-inertia force, M_A nu_dot_water (Morison's Ca term: the
   // Froude-Krylov part is in the pressure), with the water's mean acceleration over the hull.
@@ -65,7 +76,8 @@ Vec6 Simulator::Acceleration(const State& state, StepForces* forces) const {
   const Vec3 a1 = Anu.head<3>(), a2 = Anu.tail<3>(), vr = nu_r.head<3>();
   Vec6 coriolis_added;  // C_A(nu_r) nu_r = [-a1 x w; -a1 x v_r - a2 x w]
   coriolis_added << -a1.cross(w), -a1.cross(vr) - a2.cross(w);
-  const Vec6 tau = f.hydrostatic.AsVector() + f.damping.AsVector() + f.gravity.AsVector() + f.wave_inertia.AsVector();
+  const Vec6 tau = f.hydrostatic.AsVector() + f.damping.AsVector() + f.gravity.AsVector() + f.wave_inertia.AsVector() +
+                   f.wind.AsVector();
   if (forces) *forces = f;
   return m.total_mass_inverse * (tau - coriolis - coriolis_added);
 }

@@ -69,6 +69,31 @@ TEST(Seakeeping, SwathRespondsLessThanTheCatamaranAroundTheCatamaransResonance) 
   }
 }
 
+TEST(Seakeeping, WindPushesTheBoatDownwindAndHeelsItToLeeward) {
+  // A steady 8 m/s wind from the west (no gusts) on the SWATH: it drifts east, heeled to starboard.
+  std::string yaml = testing::SwathScenario("{heave_m: 0}", 2.5, 60);
+  yaml += "environment:\n  wind: {speed_m_s: 8, from_deg: 270, gusts: none}\n";
+  const auto model = Compile(Parse(yaml));
+  EXPECT_GT(model->dry.lateral_area, 0.1);
+  const RunResult r = sim::Run(*model);
+  ASSERT_EQ(r.final_state.status, RunStatus::kOk);
+  EXPECT_GT(r.final_state.v_NB_N.y(), 0.05);
+  EXPECT_GT(hydro::EulerFromRotation(r.final_state.q_NB.toRotationMatrix()).x(), 0.0);
+}
+
+TEST(Seakeeping, EveryDragModelDampsTheDecay) {
+  for (const char* drag : {"strips", "panels", "paper"}) {
+    std::string yaml = testing::SwathScenario("{roll_deg: 8}", 2.5, 30);
+    yaml.replace(yaml.find("\ninitial:"), 0, "\n  damping: {drag: {model: " + std::string(drag) + "}}");
+    const auto model = Compile(Parse(yaml));
+    const RunResult r = sim::Run(*model);
+    ASSERT_EQ(r.final_state.status, RunStatus::kOk) << drag;
+    ASSERT_TRUE(r.decay.has_value()) << drag;
+    const auto& peaks = r.decay->used_peaks;
+    for (std::size_t i = 1; i < peaks.size(); ++i) EXPECT_LT(peaks[i].value, peaks[i - 1].value) << drag;
+  }
+}
+
 TEST(Seakeeping, BadSeaInputIsNamed) {
   const auto hs = Problems(WithWaves("{type: irregular, hs_m: -0.3, tp_s: 3}"));
   ASSERT_EQ(hs.size(), 1u);

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "vesselsim/hydro/damping.hpp"
+#include "vesselsim/hydro/hull_drag.hpp"
+#include "vesselsim/hydro/wind.hpp"
 #include "vesselsim/hydro/hull_pressure.hpp"
 #include "vesselsim/hydro/hydrostatics.hpp"
 #include "vesselsim/hydro/mass_properties.hpp"
@@ -52,6 +54,12 @@ struct Model {
   int log_every = 1;                   // physics steps per log row
   std::string decay_signal;            // heave, roll, pitch or empty
   Vec3 current_N = Vec3::Zero();       // [m/s] uniform current, NED
+  enum class DragModel { kStrips, kPanels, kPaper };
+  DragModel drag_model = DragModel::kStrips;  // scenario.hpp, DampingSpec::drag_model
+  std::shared_ptr<const hydro::PanelDrag> panel_drag;  // panels
+  hydro::PaperDrag paper_drag;                          // paper
+  std::shared_ptr<const hydro::Wind> wind;              // null without wind
+  hydro::DryProfile dry;                                // at equilibrium, for the wind load
   std::vector<NamedPoint> points_B;    // reported points, body frame; bow and stern by default
   std::vector<std::string> warnings;   // valid but doubtful input (a sea too steep for linear theory)
   // The wave model of the pressure integration: how many stations, and its estimated RMS error in

@@ -86,6 +86,9 @@ struct DampingSpec {
   PerDof linear;      // explicit values replace the derived ones
   PerDof quadratic;
   hydro::DragCoefficients drag;
+  // strips: per-DOF quadratic cross-flow drag of the hull's cylinders (default); panels: per-triangle
+  // pressure drag and skin friction; paper: the seed paper's eqs. 12 and 13 (hydro/hull_drag.hpp).
+  std::string drag_model = "strips";
 };
 
 // A named point on the vessel whose motion is reported (bow, stern, a sensor mount).
@@ -126,12 +129,22 @@ struct CurrentSpec {
   double direction = 0;        // [rad] toward which it flows, clockwise from north
 };
 
+struct WindSpec {
+  double speed = 0;            // [m/s] mean, at 10 m
+  double from = 0;             // [rad] the direction it blows from, clockwise from north
+  bool gusts = true;           // Harris spectrum
+  int gust_components = 64;
+  double air_density = 1.225;  // [kg/m^3]
+  double cd = 1.0;             // drag coefficient of the dry area
+};
+
 struct EnvironmentSpec {
   double water_density = 1000;  // [kg/m^3] fresh water
   double gravity = 9.81;        // [m/s^2]
   double depth = 100;           // [m] water depth (finite-depth waves)
   WavesSpec waves;
   CurrentSpec current;
+  WindSpec wind;
 };
 
 // Offsets from the equilibrium floating position at release, at rest.

@@ -22,6 +22,7 @@ struct StepForces {
   hydro::Wrench damping;
   hydro::Wrench gravity;
   hydro::Wrench wave_inertia;  // M_A times the water's acceleration
+  hydro::Wrench wind;
 };
 
 // Not copyable (owns its Bullet body); a State can be copied and resumed in another Simulator.
