@@ -1,6 +1,6 @@
 # The default SWATH holding no course on a wide tropical river reach in the afternoon: a 6 m/s breeze
-# with Harris gusts across the river, a 0.3 m/s current, and the short wind sea it raises (JONSWAP
-# Hs 0.1 m, Tp 1.8 s, following the wind). Nothing steers: the boat drifts with current and wind;
+# with Harris gusts across the river, a 0.3 m/s current, and a wind sea with some fetch (JONSWAP
+# Hs 0.1 m, Tp 2.5 s, following the wind). Nothing steers: the boat drifts with current and wind;
 # summary.json reports the motion at the bow, the stern and the pH probe's mount.
 name: swath_river_conditions
 description: Default SWATH adrift in river conditions, wind 6 m/s with gusts, current 0.3 m/s, wind sea Hs 0.1 m.
@@ -16,11 +16,11 @@ environment:
     type: irregular
     spectrum: jonswap
     hs_m: 0.1
-    tp_s: 1.8
+    tp_s: 2.5
     direction_deg: 90
     spreading_s: 6
     components: 64
-    band: [0.6, 2.5]
+    band: [0.6, 2.0]
     ramp_s: 10
 simulation:
   dt_s: 0.002

@@ -1,7 +1,7 @@
 # A catamaran of the same displacement as the default SWATH with 2.5 kg payload (21.5 kg): two Wigley
 # demihulls 1.2 m long, 0.2 m beam, 0.1 m design draft, 0.8 m apart (the SWATH's pontoon spacing),
 # under the SWATH's deck. Mass, inertia and CG height are the SWATH's, so that only the hull form
-# differs. See assets/vessels/paper_swath.md, "Hull comparison".
+# differs. See README.md, "Hull comparison".
 name: compare_catamaran
 hull:
   type: catamaran

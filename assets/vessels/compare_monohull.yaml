@@ -1,6 +1,6 @@
 # A kayak-like monohull of the same displacement as the default SWATH with 2.5 kg payload (21.5 kg):
 # a Wigley hull 2.0 m long, 0.45 m beam, 0.054 m design draft. Mass and inertia are the SWATH's, the
-# CG 0.12 m above the keel as in a kayak loaded low. See assets/vessels/paper_swath.md.
+# CG 0.12 m above the keel as in a kayak loaded low. See README.md, "Hull comparison".
 name: compare_monohull
 hull:
   type: wigley
