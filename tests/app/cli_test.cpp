@@ -156,6 +156,21 @@ TEST(Cli, RaoWritesTheContractTable) {
   EXPECT_EQ(Cli({"rao", testing::SourcePath("scenarios/box_heave_decay.yaml"), "--periods", "2:8"}).code, 2);
 }
 
+TEST(Cli, CalibrateFitsATableRowAndRejectsABadOne) {
+  const fs::path dir = TempDir("calibrate");
+  const std::string scenario = testing::SourcePath("scenarios/box_roll_decay.yaml");
+  const Result ok = Cli({"calibrate", scenario, "--signal", "roll", "--table-row", "5,2,1,5.3", "--linear-only", "-o",
+                         dir.string(), "-q"});
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(dir / "damping.yaml"));
+  EXPECT_GT(ReadJson(dir / "calibration.json")["linear"].get<double>(), 0.0);
+  const Result bad = Cli({"calibrate", scenario, "--signal", "roll", "--table-row", "5,1,2,5.3"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--table-row"), std::string::npos);
+  EXPECT_EQ(Cli({"calibrate", scenario, "--signal", "sway", "--table-row", "5,2,1,5"}).code, 2);
+  EXPECT_EQ(Cli({"calibrate", scenario, "--signal", "roll"}).code, 2);  // neither --peaks nor --table-row
+}
+
 TEST(Cli, UsageErrorsExitWith2) {
   EXPECT_EQ(Cli({}).code, 2);
   EXPECT_EQ(Cli({"run"}).code, 2);

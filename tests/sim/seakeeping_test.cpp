@@ -112,6 +112,30 @@ TEST(Seakeeping, BadSeaInputIsNamed) {
   EXPECT_EQ(type[0].hint, "did you mean 'irregular'?");
 }
 
+TEST(Seakeeping, BadWindCurrentDragAndPointInputIsNamed) {
+  const std::string box = BoxScenario("{heave_m: 0.0}");
+  const auto wind = Problems(box + "environment:\n  wind: {speed_m_s: 90, from_deg: 0}\n");
+  ASSERT_EQ(wind.size(), 1u);
+  EXPECT_EQ(wind[0].where.key_path, "environment.wind.speed_m_s");
+  EXPECT_EQ(wind[0].expected, "a number in [0, 60]");
+  const auto gusts = Problems(box + "environment:\n  wind: {speed_m_s: 5, gusts: davenport}\n");
+  ASSERT_EQ(gusts.size(), 1u);
+  EXPECT_EQ(gusts[0].expected, "one of harris, none");
+  const auto current = Problems(box + "environment:\n  current: {speed_m_s: -1}\n");
+  ASSERT_EQ(current.size(), 1u);
+  EXPECT_EQ(current[0].where.key_path, "environment.current.speed_m_s");
+  std::string drag = box;
+  drag.replace(drag.find("    ratio:"), 0, "    drag: {model: panel}\n");
+  const auto d = Problems(drag);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].hint, "did you mean 'panels'?");
+  std::string point = box;
+  point.replace(point.find("  damping:"), 0, "  points: [{name: bow}]\n");
+  const auto p = Problems(point);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].where.key_path, "vessel.points[0].position_m");
+}
+
 TEST(Seakeeping, ASeaTooSteepForLinearTheoryIsWarnedWithItsSteepness) {
   // H / lambda = 0.3 / (g T^2 / 2 pi) = 0.3 / 1.56 = 0.19 at T = 1 s in deep water.
   const auto model = Compile(Parse(WithWaves("{type: regular, height_m: 0.3, period_s: 1.0}")));
