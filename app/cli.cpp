@@ -75,7 +75,7 @@ int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
   const sim::Scenario scenario = LoadWithOverrides(a);
   const auto model = sim::Compile(scenario);
   const std::string dir = a.out_dir.empty() ? (fs::path("runs") / scenario.name).string() : a.out_dir;
-  const sim::RunResult r = sim::Run(*model);
+  const sim::RunResult r = sim::Run(model);
   fs::create_directories(dir);
   const std::string log_path = (fs::path(dir) / "log.csv").string();
   const std::string summary_path = (fs::path(dir) / "summary.json").string();

@@ -60,7 +60,7 @@ CalibrationResult CalibrateDamping(const Scenario& scenario, const MeasuredDecay
     Trial trial;
     try {
       const auto model = Compile(s);
-      const RunResult r = Run(*model);
+      const RunResult r = Run(model);
       if (!r.decay) return trial;
       trial.peaks = r.decay->used_peaks;
     } catch (const InputError&) {

@@ -34,7 +34,7 @@ RaoRow RunOnePeriod(const Scenario& base, double period, const RaoOptions& o) {
   s.analysis.decay = "none";
   s.analysis.transient = s.simulation.duration - o.measure_cycles * period;
   const auto model = Compile(s);
-  const RunResult r = Run(*model);
+  const RunResult r = Run(model);
   RaoRow row;
   row.period_s = period;
   if (r.final_state.status != RunStatus::kOk) {

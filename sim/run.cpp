@@ -170,9 +170,7 @@ nlohmann::json HydrostaticsJson(const Model& m) {
           {"trim_deg", h.trim_deg}};
 }
 
-RunResult Run(const Model& model_ref) {
-  // The simulator shares the model; a non-owning pointer keeps the caller's model alive for the run.
-  std::shared_ptr<const Model> model(&model_ref, [](const Model*) {});
+RunResult Run(const std::shared_ptr<const Model>& model) {
   Simulator sim(model);
   const Model& m = *model;
   RunResult r;

@@ -17,7 +17,7 @@ TEST(DampingCalibration, RecoversKnownLinearAndQuadraticRollDamping) {
   Scenario truth = LoadScenarioFromString(yaml, "t.yaml");
   truth.vessel.damping.linear[3] = 0.8;
   truth.vessel.damping.quadratic[3] = 12.0;
-  const RunResult measured_run = sim::Run(*Compile(truth));
+  const RunResult measured_run = sim::Run(Compile(truth));
   ASSERT_TRUE(measured_run.decay.has_value());
   MeasuredDecay measured;
   for (std::size_t i = 0; i < measured_run.decay->used_peaks.size(); ++i) {
@@ -45,7 +45,7 @@ TEST(DampingCalibration, FitsLinearDampingToATableOneRow) {
   const CalibrationResult fit = CalibrateDamping(start, FromTableRow(5, 10.0, 4.0, 5 * model->natural.period_s[1]), o);
   Scenario check = start;
   check.vessel.damping.linear[3] = fit.linear;
-  const RunResult r = sim::Run(*Compile(check));
+  const RunResult r = sim::Run(Compile(check));
   ASSERT_GT(r.decay->used_peaks.size(), 5u);
   EXPECT_NEAR(r.decay->used_peaks[5].value, 4.0, 0.05);
 }

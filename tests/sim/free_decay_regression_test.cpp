@@ -22,7 +22,7 @@ struct Decayed {
 
 Decayed Release(const std::string& yaml) {
   auto model = Compile(LoadScenarioFromString(yaml, "t.yaml"));
-  RunResult run = sim::Run(*model);
+  RunResult run = sim::Run(model);
   EXPECT_TRUE(run.decay.has_value()) << run.decay_error;
   const int dof = model->decay_signal == "heave" ? 0 : model->decay_signal == "roll" ? 1 : 2;
   return {model, std::move(run), dof};
@@ -73,7 +73,7 @@ class ShippedDecay : public ::testing::TestWithParam<Pinned> {};
 TEST_P(ShippedDecay, MatchesItsPinnedPeriodAndDamping) {
   const Pinned p = GetParam();
   const auto model = Compile(LoadScenario(testing::SourcePath(std::string("scenarios/") + p.file)));
-  const RunResult r = sim::Run(*model);
+  const RunResult r = sim::Run(model);
   ASSERT_EQ(r.final_state.status, RunStatus::kOk);
   ASSERT_TRUE(r.decay.has_value()) << r.decay_error;
   EXPECT_NEAR(r.decay->period_s, p.period_s, 0.005 * p.period_s) << p.file;

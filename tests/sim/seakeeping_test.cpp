@@ -48,7 +48,7 @@ TEST(Seakeeping, CurrentCarriesAPassiveBodyDownstreamAtTheCurrentSpeed) {
   std::string yaml = BoxScenario("{heave_m: 0.0}", 0.005, 60);
   yaml += "environment:\n  current: {speed_m_s: 0.4, direction_deg: 90}\n";
   const auto model = Compile(Parse(yaml));
-  const RunResult r = sim::Run(*model);
+  const RunResult r = sim::Run(model);
   ASSERT_EQ(r.final_state.status, RunStatus::kOk);
   EXPECT_NEAR(r.final_state.v_NB_N.y(), 0.4, 0.01 * 0.4);   // east
   EXPECT_NEAR(r.final_state.v_NB_N.x(), 0.0, 1e-3);
@@ -75,7 +75,7 @@ TEST(Seakeeping, WindPushesTheBoatDownwindAndHeelsItToLeeward) {
   yaml += "environment:\n  wind: {speed_m_s: 8, from_deg: 270, gusts: none}\n";
   const auto model = Compile(Parse(yaml));
   EXPECT_GT(model->dry.lateral_area, 0.1);
-  const RunResult r = sim::Run(*model);
+  const RunResult r = sim::Run(model);
   ASSERT_EQ(r.final_state.status, RunStatus::kOk);
   EXPECT_GT(r.final_state.v_NB_N.y(), 0.05);
   EXPECT_GT(hydro::EulerFromRotation(r.final_state.q_NB.toRotationMatrix()).x(), 0.0);
@@ -86,7 +86,7 @@ TEST(Seakeeping, EveryDragModelDampsTheDecay) {
     std::string yaml = testing::SwathScenario("{roll_deg: 8}", 2.5, 30);
     yaml.replace(yaml.find("\ninitial:"), 0, "\n  damping: {drag: {model: " + std::string(drag) + "}}");
     const auto model = Compile(Parse(yaml));
-    const RunResult r = sim::Run(*model);
+    const RunResult r = sim::Run(model);
     ASSERT_EQ(r.final_state.status, RunStatus::kOk) << drag;
     ASSERT_TRUE(r.decay.has_value()) << drag;
     const auto& peaks = r.decay->used_peaks;
@@ -149,7 +149,7 @@ TEST(Seakeeping, AWaveRunReportsItsResponseAndTheSeaAtTheBoat) {
   yaml += "environment:\n  depth_m: 20\n  waves: {type: irregular, spectrum: pierson_moskowitz, hs_m: 0.1, tp_s: 4, "
           "direction_deg: 0, ramp_s: 10}\n";
   const auto model = Compile(Parse(yaml));
-  const RunResult r = sim::Run(*model);
+  const RunResult r = sim::Run(model);
   ASSERT_EQ(r.final_state.status, RunStatus::kOk);
   for (const char* key : {"heave_significant_m", "roll_significant_deg", "pitch_significant_deg", "heave_max_m",
                           "roll_max_deg", "pitch_max_deg"}) {

@@ -27,7 +27,7 @@ struct RunResult {
 const std::vector<std::string>& LogColumns();
 
 // Runs to the end or until the state goes bad (status in the result).
-RunResult Run(const Model& model);
+RunResult Run(const std::shared_ptr<const Model>& model);
 
 // The decay analysis of a logged signal (heave, roll or pitch) with the model's inertia and its
 // equilibrium as the baseline.
