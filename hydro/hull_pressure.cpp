@@ -71,8 +71,8 @@ std::vector<int> Partition(const std::vector<Vec3>& points, int count, std::vect
 
 }  // namespace
 
-HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations)
-    : per_cluster_(stations == kPerCluster) {
+HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations, double deep_group_depth)
+    : per_cluster_(stations == kPerCluster), deep_group_depth_(deep_group_depth) {
   const std::size_t n = mesh_B.triangles.size();
   std::vector<Triangle> unsorted(n);
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
@@ -356,6 +356,15 @@ Wrench HullPressureIntegrator::Hydrostatic(const Pose& pose, double rho_g, const
       if (!per_cluster_) {
         IntegrateGroup<false>(g, fields_at, sum, calm_wet, local);
         continue;
+      }
+      {
+        // A group wholly below the depth where the short waves have died away takes one expansion.
+        ++local.wave_expansions;
+        const auto [depth, head] = exact_at(g.centre);
+        if (depth.At(g.centre) - depth.gradient.cwiseAbs().dot(g.half) >= deep_group_depth_) {
+          IntegrateGroup<false>(g, [&](const Vec3&, int) { return std::pair{depth, head}; }, sum, calm_wet, local);
+          continue;
+        }
       }
       for (std::size_t ci = g.begin; ci < g.end; ++ci) {
         const Cluster& c = clusters_[ci];

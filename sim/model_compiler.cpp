@@ -168,8 +168,22 @@ void ChooseWaveStations(Model& m) {
   if (error > m.wave_model_tolerance_m) {
     // Short waves for the groups: expand about every cluster (exact to first order within a cluster),
     // slower in proportion to the number of clusters times the number of components.
-    chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerCluster);
-    error = hydro::RmsWaveModelError(sea->components(), 0.0, chosen->ClusterRadius());
+    // Below some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one
+    // expansion: the shallowest depth where the group linearisation's RMS error is within tolerance.
+    const hydro::HullPressureIntegrator probe(m.hull_B, hydro::HullPressureIntegrator::kPerCluster);
+    const auto deep_error = [&](double depth) {
+      double sum = 0;
+      for (const auto& c : sea->components()) {
+        const double kr = c.k * probe.GroupRadius();
+        const double e = c.amplitude * std::exp(-c.k * depth) * std::min(2.0, kr * kr / 2);
+        sum += 0.5 * e * e;
+      }
+      return std::sqrt(sum);
+    };
+    double deep = 0;
+    while (deep < 100 && deep_error(deep) > m.wave_model_tolerance_m) deep += 0.01;
+    chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerCluster, deep);
+    error = std::max(hydro::RmsWaveModelError(sea->components(), 0.0, chosen->ClusterRadius()), deep_error(deep));
     m.warnings.push_back("the sea's short waves need the wave field at every hull cluster (" +
                          std::to_string(chosen->StationCount()) + " points a step): slower");
   }

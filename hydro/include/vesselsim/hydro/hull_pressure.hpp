@@ -59,7 +59,10 @@ class HullPressureIntegrator {
 
   // `stations`: how many points the wave field is expanded about; as many as there are groups makes
   // every group its own station (see ChooseWaveStations in sim/).
-  explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations);
+  // In per-cluster mode, groups wholly deeper than `deep_group_depth` [m] (where the short waves have
+  // died away) still take one expansion about their centre.
+  explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations,
+                                  double deep_group_depth = 1e300);
 
   // Pressure wrench about the body origin in body axes. rho_g = water density * gravity [N/m^3].
   Wrench Hydrostatic(const Pose& pose, double rho_g, const WaveField& waves, double t,
@@ -128,6 +131,7 @@ class HullPressureIntegrator {
   std::vector<Vec3> stations_;     // [m] body frame
   double station_radius_ = 0, group_radius_ = 0, cluster_radius_ = 0;
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
+  double deep_group_depth_ = 1e300;
 };
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,
