@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_subdirectory(hydro)
+add_subdirectory(controllers)
 add_subdirectory(sim)
 add_subdirectory(app)
 

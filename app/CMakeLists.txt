@@ -1,6 +1,6 @@
 # app: the vesselsim command line (DESIGN.md, the rooms).
 add_library(vesselsim_cli cli.cpp)
 target_include_directories(vesselsim_cli PUBLIC .)
-target_link_libraries(vesselsim_cli PUBLIC vesselsim_sim PRIVATE CLI11::CLI11 vesselsim_warnings)
+target_link_libraries(vesselsim_cli PUBLIC vesselsim_sim vesselsim_controllers PRIVATE CLI11::CLI11 vesselsim_warnings)
 add_executable(vesselsim main.cpp)
 target_link_libraries(vesselsim PRIVATE vesselsim_cli vesselsim_warnings)

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/sim/atomic_file.hpp"
 #include "vesselsim/sim/csv_table.hpp"
 #include "vesselsim/sim/damping_calibration.hpp"
@@ -284,6 +285,104 @@ int DoCalibrate(const CalibrateArgs& a, std::ostream& out) {
   return kOk;
 }
 
+struct AutopilotArgs {
+  std::string num = "1.9103,5.799", den = "0.3037,0.7488,-1", design;
+  std::optional<double> kp, ki, kd;
+  bool json = false;
+};
+
+std::vector<double> ParseList(const std::string& text, const std::string& flag) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty() || !std::isfinite(v)) {
+      throw InputError({{{"command line", 0, 0, flag}, "comma-separated finite numbers", "'" + text + "'", {}}});
+    }
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError({{{"command line", 0, 0, flag}, "comma-separated numbers", "nothing", {}}});
+  return out;
+}
+
+nlohmann::json PolesJson(const std::vector<controllers::Complex>& poles) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : poles) out.push_back({p.real(), p.imag()});
+  return out;
+}
+
+int DoAutopilotAnalyze(const AutopilotArgs& a, std::ostream& out) {
+  const controllers::TransferFunction plant{ParseList(a.num, "--num"), ParseList(a.den, "--den")};
+  if (plant.den.size() < plant.num.size() || plant.den.front() == 0) {
+    throw InputError({{{"command line", 0, 0, "--den"}, "a denominator of at least the numerator's degree, leading coefficient not 0",
+                       "'" + a.den + "'", {}}});
+  }
+  controllers::PidGains gains;
+  const bool design = !a.design.empty();
+  if (design) {
+    const auto wz = ParseList(a.design, "--design");
+    if (wz.size() != 2 || !(wz[0] > 0) || !(wz[1] > 0)) {
+      throw InputError({{{"command line", 0, 0, "--design"}, "wn,zeta with wn > 0 rad/s and zeta > 0", "'" + a.design + "'", {}}});
+    }
+    gains = controllers::DesignHeadingPid(plant, wz[0], wz[1]);
+  } else {
+    if (!a.kp || !a.ki || !a.kd) {
+      throw InputError({{{"command line", 0, 0, "--kp/--ki/--kd"}, "all three gains, or --design wn,zeta", "fewer", {}}});
+    }
+    for (double g : {*a.kp, *a.ki, *a.kd}) {
+      if (!std::isfinite(g)) throw InputError({{{"command line", 0, 0, "--kp/--ki/--kd"}, "finite gains", "a non-finite one", {}}});
+    }
+    gains = {*a.kp, *a.ki, *a.kd};
+  }
+  const controllers::TransferFunction open = controllers::HeadingOpenLoop(plant, gains);
+  const controllers::TransferFunction closed = controllers::UnityFeedback(open);
+  const auto closed_poles = closed.Poles();
+  const bool stable = closed.Stable();
+  nlohmann::json j = {{"open_loop_poles", PolesJson(plant.Poles())}, {"plant_stable", plant.Stable()},
+                      {"closed_loop_poles", PolesJson(closed_poles)}, {"stable", stable},
+                      {"gains", {{"kp", gains.kp}, {"ki", gains.ki}, {"kd", gains.kd}}}};
+  if (stable) {
+    double slowest = 1e300;
+    for (const auto& p : closed_poles) slowest = std::min(slowest, -p.real());
+    const double horizon = std::min(600.0, 12.0 / slowest);
+    std::vector<double> t, y;
+    controllers::StepResponse(closed, horizon, horizon / 60000, t, y);
+    const controllers::StepMetrics m = controllers::Metrics(t, y);
+    j["step"] = {{"rise_time_s", m.rise_time_s}, {"overshoot_pct", m.overshoot_pct}, {"settling_time_s", m.settling_time_s}};
+  } else {
+    j["step"] = nullptr;
+  }
+  const controllers::Margins mg = controllers::StabilityMargins(open);
+  j["gain_margin_db"] = mg.gain_margin_db ? nlohmann::json(*mg.gain_margin_db) : nlohmann::json(nullptr);
+  j["phase_margin_deg"] = mg.phase_margin_deg ? nlohmann::json(*mg.phase_margin_deg) : nlohmann::json(nullptr);
+  if (a.json) {
+    out << j.dump(2) << "\n";
+    return kOk;
+  }
+  out << "heading loop: plant r/delta = [" << a.num << "] / [" << a.den << "], psi = r / s, PID on the heading error\n"
+      << "  gains" << (design ? " (designed)" : "") << ": Kp " << gains.kp << ", Ki " << gains.ki << ", Kd " << gains.kd << "\n"
+      << "  plant poles:";
+  for (const auto& p : plant.Poles()) out << " " << p.real() << (p.imag() >= 0 ? "+" : "") << p.imag() << "i";
+  out << (plant.Stable() ? "  (stable)" : "  (unstable)") << "\n  closed-loop poles:";
+  for (const auto& p : closed_poles) out << " " << p.real() << (p.imag() >= 0 ? "+" : "") << p.imag() << "i";
+  out << (stable ? "  (stable)" : "  (UNSTABLE)") << "\n";
+  if (stable) {
+    out << "  step: rise " << j["step"]["rise_time_s"].get<double>() << " s, overshoot "
+        << j["step"]["overshoot_pct"].get<double>() << " %, settling (2 %) " << j["step"]["settling_time_s"].get<double>() << " s\n";
+  }
+  out << "  gain margin " << (mg.gain_margin_db ? std::to_string(*mg.gain_margin_db) + " dB" : "none") << ", phase margin "
+      << (mg.phase_margin_deg ? std::to_string(*mg.phase_margin_deg) + " deg" : "none")
+      << (plant.Stable() ? "" : " (open-loop unstable plant: judge stability by the closed-loop poles)") << "\n";
+  return kOk;
+}
+
 }  // namespace
 
 int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -339,6 +438,18 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   cal_cmd->add_option("-o,--output", cal.out_dir, "output folder (default runs/<scenario name>_calibration)");
   cal_cmd->add_flag("-q,--quiet", cal.quiet, "print nothing on success");
 
+  AutopilotArgs ap;
+  auto* autopilot_cmd = app.add_subcommand("autopilot", "heading autopilot design and analysis");
+  autopilot_cmd->require_subcommand(1);
+  auto* analyze_cmd = autopilot_cmd->add_subcommand("analyze", "poles, step response and margins of the PID heading loop");
+  analyze_cmd->add_option("--num", ap.num, "yaw-rate plant numerator, highest power first (default the paper's)");
+  analyze_cmd->add_option("--den", ap.den, "yaw-rate plant denominator (default the paper's)");
+  analyze_cmd->add_option("--kp", ap.kp, "proportional gain");
+  analyze_cmd->add_option("--ki", ap.ki, "integral gain");
+  analyze_cmd->add_option("--kd", ap.kd, "derivative gain");
+  analyze_cmd->add_option("--design", ap.design, "wn,zeta: design the gains by pole placement instead");
+  analyze_cmd->add_flag("--json", ap.json, "print JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -358,6 +469,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (decay_cmd->parsed()) return DoDecay(decay, out);
     if (rao_cmd->parsed()) return DoRao(rao, out);
     if (cal_cmd->parsed()) return DoCalibrate(cal, out);
+    if (analyze_cmd->parsed()) return DoAutopilotAnalyze(ap, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return kBadInput;

@@ -39,3 +39,7 @@ target_link_libraries(vesselsim_regression_tests PRIVATE vesselsim_sim)
 vesselsim_test_suite(vesselsim_cli_tests cli
   app/cli_test.cpp)
 target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_cli)
+
+vesselsim_test_suite(vesselsim_controllers_tests unit
+  controllers/transfer_function_test.cpp)
+target_link_libraries(vesselsim_controllers_tests PRIVATE vesselsim_controllers)

@@ -171,6 +171,26 @@ TEST(Cli, CalibrateFitsATableRowAndRejectsABadOne) {
   EXPECT_EQ(Cli({"calibrate", scenario, "--signal", "roll"}).code, 2);  // neither --peaks nor --table-row
 }
 
+TEST(Cli, AutopilotAnalyzeKeepsItsContract) {
+  const Result r = Cli({"autopilot", "analyze", "--num", "1.9103,5.799", "--den", "0.3037,0.7488,-1", "--kp", "1.2",
+                        "--ki", "0.15", "--kd", "0.6", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"open_loop_poles", "closed_loop_poles", "stable", "step", "gain_margin_db", "phase_margin_deg"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_EQ(j["closed_loop_poles"].size(), 4u);
+  EXPECT_NEAR(j["open_loop_poles"][0][0].get<double>(), 0.961, 1e-3);
+  for (const char* key : {"rise_time_s", "overshoot_pct", "settling_time_s"}) EXPECT_TRUE(j["step"].contains(key));
+  const Result design = Cli({"autopilot", "analyze", "--design", "2,0.8", "--json"});
+  ASSERT_EQ(design.code, 0);
+  EXPECT_GT(nlohmann::json::parse(design.out)["gains"]["kp"].get<double>(), 0.0);
+  EXPECT_EQ(Cli({"autopilot", "analyze", "--kp", "1"}).code, 2);                                // gains missing
+  EXPECT_EQ(Cli({"autopilot", "analyze", "--kp", "1", "--ki", "nan", "--kd", "1"}).code, 2);    // not finite
+  EXPECT_EQ(Cli({"autopilot", "analyze", "--design", "2", "--num", "1,x"}).code, 2);
+}
+
 TEST(Cli, UsageErrorsExitWith2) {
   EXPECT_EQ(Cli({}).code, 2);
   EXPECT_EQ(Cli({"run"}).code, 2);

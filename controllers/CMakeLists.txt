@@ -1,0 +1,4 @@
+# controllers: the embedded autopilot and its analysis. Eigen only (DESIGN.md, the rooms).
+add_library(vesselsim_controllers transfer_function.cpp heading_pid.cpp)
+target_include_directories(vesselsim_controllers PUBLIC include)
+target_link_libraries(vesselsim_controllers PUBLIC Eigen3::Eigen PRIVATE vesselsim_warnings)
