@@ -11,6 +11,7 @@ add_library(vesselsim_hydro
   hydrostatics.cpp
   added_mass.cpp
   hull_drag.cpp
-  wind.cpp)
+  wind.cpp
+  thruster.cpp)
 target_include_directories(vesselsim_hydro PUBLIC include)
 target_link_libraries(vesselsim_hydro PUBLIC Eigen3::Eigen PRIVATE vesselsim_warnings)

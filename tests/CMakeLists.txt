@@ -17,7 +17,8 @@ vesselsim_test_suite(vesselsim_hydro_tests unit
   hydro/hydrostatics_test.cpp
   hydro/added_mass_test.cpp
   hydro/linear_waves_test.cpp
-  hydro/hull_drag_test.cpp)
+  hydro/hull_drag_test.cpp
+  hydro/thruster_test.cpp)
 target_link_libraries(vesselsim_hydro_tests PRIVATE vesselsim_hydro)
 
 vesselsim_test_suite(vesselsim_sim_tests unit

@@ -1,0 +1,57 @@
+#include "vesselsim/hydro/thruster.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vesselsim::hydro {
+
+Thruster::Thruster(ThrusterSpec spec) : spec_(std::move(spec)) { spec_.direction_B.normalize(); }
+
+double Thruster::Command(double pwm_us) const {
+  const ThrusterSpec& s = spec_;
+  const double pwm = std::clamp(pwm_us, s.pwm_min, s.pwm_max);
+  if (pwm >= s.deadband_low && pwm <= s.deadband_high) return 0.0;
+  // Linear from the edge of the dead band to full command at the end of the range.
+  if (pwm > s.deadband_high) return (pwm - s.deadband_high) / (s.pwm_max - s.deadband_high);
+  return -(s.deadband_low - pwm) / (s.deadband_low - s.pwm_min);
+}
+
+double Thruster::ThrustAt(double n, double rho) const {
+  const double kt = n >= 0 ? spec_.kt_forward : spec_.kt_reverse;
+  return kt * rho * n * std::abs(n) * std::pow(spec_.diameter, 4);
+}
+
+double Thruster::TorqueAt(double n, double rho) const {
+  return spec_.kq * rho * n * std::abs(n) * std::pow(spec_.diameter, 5);
+}
+
+double Thruster::TargetThrust(double pwm_us, double rho) const {
+  const ThrusterSpec& s = spec_;
+  if (!s.table_pwm.empty()) {
+    const double pwm = std::clamp(pwm_us, s.pwm_min, s.pwm_max);
+    if (pwm >= s.deadband_low && pwm <= s.deadband_high) return 0.0;
+    const auto& x = s.table_pwm;
+    if (pwm <= x.front()) return s.table_thrust.front();
+    if (pwm >= x.back()) return s.table_thrust.back();
+    const auto it = std::upper_bound(x.begin(), x.end(), pwm);
+    const std::size_t i = static_cast<std::size_t>(it - x.begin());
+    const double u = (pwm - x[i - 1]) / (x[i] - x[i - 1]);
+    return (1 - u) * s.table_thrust[i - 1] + u * s.table_thrust[i];
+  }
+  return ThrustAt(Command(pwm_us) * s.max_rps, rho);
+}
+
+double Thruster::Respond(double thrust, double pwm_us, double rho, double dt) const {
+  const double target = TargetThrust(pwm_us, rho);
+  if (spec_.time_constant <= 0) return target;
+  return thrust + (1 - std::exp(-dt / spec_.time_constant)) * (target - thrust);
+}
+
+Wrench Thruster::Load(double thrust) const {
+  Wrench w;
+  w.force_B = thrust * spec_.direction_B;
+  w.torque_B = spec_.position_B.cross(w.force_B);
+  return w;
+}
+
+}  // namespace vesselsim::hydro
