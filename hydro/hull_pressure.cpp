@@ -323,11 +323,10 @@ Wrench HullPressureIntegrator::Hydrostatic(const Pose& pose, double rho_g, const
       local.water_velocity_N /= wet_stations;
       local.water_acceleration_N /= wet_stations;
     }
-    // Depth d = z + zeta and head h = z + q, linearised about a body point from its station's model,
-    // in body coordinates.
-    const auto fields_at = [&](const Vec3& centre_B, int station) {
+    // Depth d = z + zeta and head h = z + q, linearised about a body point from an expansion (its
+    // station's, or its own), in body coordinates.
+    const auto linearise = [&](const WaveExpansion& e, const Vec3& centre_B) {
       const Vec3 c_N = R * centre_B + pose.p_NB_N;
-      const WaveExpansion& e = expansion[static_cast<std::size_t>(station)];
       Eigen::Vector2d slope;
       Vec3 head_gradient;
       const double zeta = e.ElevationAt(c_N, &slope);
@@ -337,15 +336,13 @@ Wrench HullPressureIntegrator::Hydrostatic(const Pose& pose, double rho_g, const
       return std::pair{LinearField{depth_gradient_B, c_N.z() + zeta - depth_gradient_B.dot(centre_B)},
                        LinearField{head_gradient_B, c_N.z() + q - head_gradient_B.dot(centre_B)}};
     };
+    const auto fields_at = [&](const Vec3& centre_B, int station) {
+      return linearise(expansion[static_cast<std::size_t>(station)], centre_B);
+    };
     // Per-cluster mode: the exact field and its gradient at every cluster's centre, for seas whose
     // shortest waves are short for the hull's groups.
     const auto exact_at = [&](const Vec3& centre_B) {
-      const Vec3 c_N = R * centre_B + pose.p_NB_N;
-      const WaveExpansion e = waves.Expand(c_N, t);
-      const Vec3 depth_gradient_B = R.transpose() * Vec3(e.elevation_gradient.x(), e.elevation_gradient.y(), 1.0);
-      const Vec3 head_gradient_B = R.transpose() * (e.head_gradient + Vec3::UnitZ());
-      return std::pair{LinearField{depth_gradient_B, c_N.z() + e.elevation - depth_gradient_B.dot(centre_B)},
-                       LinearField{head_gradient_B, c_N.z() + e.head - head_gradient_B.dot(centre_B)}};
+      return linearise(waves.Expand(R * centre_B + pose.p_NB_N, t), centre_B);
     };
     for (const Cluster& g : groups_) {
       // Cheap cull before any wave model: the box cannot reach the highest crest.

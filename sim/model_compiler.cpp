@@ -156,7 +156,10 @@ NaturalPeriods EstimateNaturalPeriods(const Mat6& M, const hydro::HydrostaticRep
 // 4 % at 0.17 (benchmark sea, 4 stations), 12 % at 0.54 (Tp 1.5 s chop on a catamaran).
 void ChooseWaveStations(Model& m) {
   const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m.waves.get());
-  if (!sea) return;
+  if (!sea) {  // a wave field without components to estimate from: the default stations
+    m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);
+    return;
+  }
   m.wave_model_tolerance_m = 0.2 * sea->SignificantHeight() / 4;
   std::shared_ptr<hydro::HullPressureIntegrator> chosen;
   double error = 0;
@@ -316,9 +319,12 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
   for (const auto& p : v.points) m.points_B.push_back({p.name, p.position - mv.cg});
   m.mass = mv;
   m.mass.cg = Vec3::Zero();
-  m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);
   m.waves = MakeWaveField(s, &m.warnings);
-  ChooseWaveStations(m);
+  if (m.waves->IsCalm()) {
+    m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);
+  } else {
+    ChooseWaveStations(m);
+  }
   const CurrentSpec& current = s.environment.current;
   m.current_N = Vec3(current.speed * std::cos(current.direction), current.speed * std::sin(current.direction), 0.0);
 

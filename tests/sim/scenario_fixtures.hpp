@@ -3,10 +3,23 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "vesselsim/sim/model.hpp"
 
 namespace vesselsim::testing {
 
 inline std::string SourcePath(const std::string& relative) { return std::string(VESSELSIM_SOURCE_DIR) + "/" + relative; }
+
+// The diagnostics of loading and compiling `yaml` as the file `path`; empty when it is valid.
+inline std::vector<sim::Diagnostic> Problems(const std::string& yaml, const std::string& path = "test.yaml") {
+  try {
+    sim::Compile(sim::LoadScenarioFromString(yaml, path));
+  } catch (const sim::InputError& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
 
 inline std::string ReadText(const std::string& path) {
   std::ifstream in(path);

@@ -14,15 +14,7 @@ namespace {
 
 using testing::BoxScenario;
 
-// The diagnostics of loading and compiling `yaml` as file "test.yaml"; empty when it is valid.
-std::vector<Diagnostic> Problems(const std::string& yaml, const std::string& path = "test.yaml") {
-  try {
-    Compile(LoadScenarioFromString(yaml, path));
-  } catch (const InputError& e) {
-    return e.diagnostics();
-  }
-  return {};
-}
+using testing::Problems;
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);

@@ -17,12 +17,7 @@ using testing::BoxScenario;
 Scenario Parse(const std::string& yaml) { return LoadScenarioFromString(yaml, testing::SourcePath("scenarios/t.yaml")); }
 
 std::vector<Diagnostic> Problems(const std::string& yaml) {
-  try {
-    Compile(Parse(yaml));
-  } catch (const InputError& e) {
-    return e.diagnostics();
-  }
-  return {};
+  return testing::Problems(yaml, testing::SourcePath("scenarios/t.yaml"));
 }
 
 std::string WithWaves(const std::string& waves) {
