@@ -42,5 +42,9 @@ vesselsim_test_suite(vesselsim_cli_tests cli
 target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_cli)
 
 vesselsim_test_suite(vesselsim_controllers_tests unit
-  controllers/transfer_function_test.cpp)
+  controllers/transfer_function_test.cpp
+  controllers/pid_test.cpp
+  controllers/thrust_allocation_test.cpp
+  controllers/guidance_test.cpp
+  controllers/nomoto_identification_test.cpp)
 target_link_libraries(vesselsim_controllers_tests PRIVATE vesselsim_controllers)

@@ -1,0 +1,133 @@
+#include "vesselsim/controllers/autopilot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vesselsim/controllers/angles.hpp"
+#include "vesselsim/controllers/los_guidance.hpp"
+
+namespace vesselsim::controllers {
+
+double PwmCalibration::PwmFor(double f) const {
+  if (thrust.empty() || f == 0) return neutral_pwm;
+  // Inside the dead band's thrust gap (between the last reverse and first forward entries) the
+  // thruster gives nothing: command neutral rather than a pulse that only half-turns the motor.
+  const auto first_forward = std::upper_bound(thrust.begin(), thrust.end(), 0.0);
+  if (f > 0 && (first_forward == thrust.end() || f < *first_forward * 0.5)) return neutral_pwm;
+  if (f < 0 && (first_forward == thrust.begin() || f > *(first_forward - 1) * 0.5)) return neutral_pwm;
+  if (f <= thrust.front()) return pwm.front();
+  if (f >= thrust.back()) return pwm.back();
+  const auto it = std::upper_bound(thrust.begin(), thrust.end(), f);
+  const std::size_t i = static_cast<std::size_t>(it - thrust.begin());
+  const double u = (f - thrust[i - 1]) / (thrust[i] - thrust[i - 1]);
+  return (1 - u) * pwm[i - 1] + u * pwm[i];
+}
+
+Autopilot::Autopilot(AutopilotConfig config)
+    : config_(std::move(config)),
+      allocator_(config_.thrusters),
+      heading_pid_(config_.heading),
+      plane_(config_.home_latitude, config_.home_longitude),
+      mission_(config_.mission) {
+  PidConfig pid = config_.heading;
+  pid.output_limit = std::min(pid.output_limit, allocator_.MaxYawMoment());
+  heading_pid_ = Pid(pid);
+}
+
+std::vector<double> Autopilot::NeutralPwm() const {
+  std::vector<double> pwm;
+  for (const PwmCalibration& c : config_.calibration) pwm.push_back(c.neutral_pwm);
+  return pwm;
+}
+
+void Autopilot::TrackGps(const GpsFix& fix) {
+  if (fix.sequence == last_sequence_) return;
+  const Eigen::Vector2d p = plane_.NorthEast(fix.latitude, fix.longitude);
+  if (position_ && fix.t > last_fix_t_) {
+    const double dt = fix.t - last_fix_t_;
+    const Eigen::Vector2d v = (p - *position_) / dt;
+    const double a = config_.speed_filter_s > 0 ? 1 - std::exp(-dt / config_.speed_filter_s) : 1.0;
+    velocity_ += a * (v - velocity_);
+  }
+  position_ = p;
+  last_fix_t_ = fix.t;
+  last_sequence_ = fix.sequence;
+}
+
+AutopilotOutput Autopilot::Update(const SensorReadings& in) {
+  const AutopilotConfig& c = config_;
+  AutopilotOutput out;
+  if (in.gps) TrackGps(*in.gps);
+
+  // 1. What the boat believes.
+  std::optional<double> heading;
+  if (c.heading_source == HeadingSource::kCompass) {
+    heading = in.compass_heading;
+  } else if (velocity_.norm() > 0.2) {  // the GPS course means nothing at a standstill
+    heading = std::atan2(velocity_.y(), velocity_.x());
+  } else {
+    heading = last_heading_;
+  }
+  if (!heading) {  // no heading yet: nothing to steer by, keep the motors off
+    out.pwm = NeutralPwm();
+    return out;
+  }
+  if (last_heading_) rate_from_heading_ = WrapAngle(*heading - *last_heading_) / c.period;
+  last_heading_ = heading;
+  if (!heading_at_start_) heading_at_start_ = heading;
+  const double rate = c.rate_source == RateSource::kGyro && in.yaw_rate ? *in.yaw_rate : rate_from_heading_;
+  out.heading = *heading;
+
+  // 2. The set point.
+  double heading_ref = *heading_at_start_, surge = c.cruise_surge;
+  if (c.mode == AutopilotMode::kHeading) {
+    for (const HeadingStep& s : c.heading_schedule) {
+      if (in.t >= s.t) heading_ref = s.heading;
+    }
+  } else if (!position_) {
+    surge = 0;  // no fix yet: hold the heading, wait
+  } else {
+    const Eigen::Vector2d p = *position_;
+    out.position = p;
+    mission_.Update(in.t, p);
+    const Eigen::Vector2d target = mission_.target();
+    const double to_go = (target - p).norm();
+    if (mission_.phase() == MissionPhase::kAborted) {
+      surge = 0;
+      heading_ref = *heading;
+    } else if (mission_.holding()) {
+      // Station keeping: face the point while it is clearly away, and push along the heading.
+      if (to_go > 0.3 * c.mission.acceptance_radius || !hold_heading_set_) {
+        hold_heading_ = std::atan2(target.y() - p.y(), target.x() - p.x());
+        hold_heading_set_ = true;
+      }
+      heading_ref = hold_heading_;
+      const Eigen::Vector2d forward(std::cos(*heading), std::sin(*heading));
+      const double along = (target - p).dot(forward);
+      surge = std::clamp(c.hold_gain * along - c.hold_damping * velocity_.dot(forward), -c.cruise_surge, c.cruise_surge);
+    } else {
+      hold_heading_set_ = false;
+      const LosCommand los = LineOfSight(mission_.leg_start(), target, p, c.lookahead);
+      heading_ref = los.course;
+      out.cross_track = los.cross_track;
+      const double approach = std::clamp(to_go / c.slow_radius, c.min_surge_fraction, 1.0);
+      // Turn before driving: no thrust ahead while the bow points more than 90 deg off.
+      const double alignment = std::max(0.0, std::cos(WrapAngle(heading_ref - *heading)));
+      surge = c.cruise_surge * approach * alignment * alignment;
+    }
+    out.phase = mission_.phase();
+    out.waypoint = mission_.index();
+  }
+  out.heading_ref = CompassAngle(heading_ref);
+
+  // 3. Heading control, 4. allocation and PWM.
+  const double yaw = heading_pid_.Update(WrapAngle(heading_ref - *heading), rate, c.period);
+  out.surge_request = surge;
+  out.yaw_request = yaw;
+  out.allocation = allocator_.Allocate(surge, 0.0, yaw);
+  out.pwm.resize(out.allocation.thrust.size());
+  for (std::size_t i = 0; i < out.pwm.size(); ++i) out.pwm[i] = c.calibration[i].PwmFor(out.allocation.thrust[i]);
+  return out;
+}
+
+}  // namespace vesselsim::controllers
