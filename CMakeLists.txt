@@ -32,6 +32,7 @@ find_package(Threads REQUIRED)
 # Double precision Bullet: the float build loses millimetres of heave on a 10 m offset
 # and its forces disagree with our double hydrodynamics (DESIGN.md, conventions).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 
 add_subdirectory(hydro)
 add_subdirectory(controllers)

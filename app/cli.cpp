@@ -13,6 +13,7 @@
 #include "vesselsim/sim/csv_table.hpp"
 #include "vesselsim/sim/damping_calibration.hpp"
 #include "vesselsim/sim/decay_analysis.hpp"
+#include "vesselsim/sim/manoeuvre.hpp"
 #include "vesselsim/sim/model.hpp"
 #include "vesselsim/sim/rao_sweep.hpp"
 #include "vesselsim/sim/run.hpp"
@@ -383,6 +384,48 @@ int DoAutopilotAnalyze(const AutopilotArgs& a, std::ostream& out) {
   return kOk;
 }
 
+struct ManoeuvreArgs {
+  std::string type, scenario, out_dir, angles;
+  double approach = 20, duration = 90;
+  bool json = false;
+};
+
+int DoManoeuvre(const ManoeuvreArgs& a, std::ostream& out) {
+  const sim::Scenario scenario = sim::LoadScenario(a.scenario);
+  sim::ManoeuvreOptions o;
+  if (!a.angles.empty()) {
+    o.angles_deg = ParseList(a.angles, "--angles");
+    for (double z : o.angles_deg) {
+      if (!(z > 0 && z <= 35)) throw InputError({{{"command line", 0, 0, "--angles"}, "rudder degrees in (0, 35]", a.angles, {}}});
+    }
+  }
+  o.approach_s = a.approach;
+  o.duration_s = a.duration;
+  const auto tests = sim::RunManoeuvre(scenario, a.type, o);
+  const std::string dir = a.out_dir.empty() ? (fs::path("runs") / (scenario.name + "_" + a.type)).string() : a.out_dir;
+  fs::create_directories(dir);
+  const nlohmann::json j = sim::ManoeuvreJson(tests);
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    sim::WriteFileAtomically((fs::path(dir) / ("log_" + std::to_string(i + 1) + ".csv")).string(), tests[i].run.log.ToText());
+  }
+  sim::WriteFileAtomically((fs::path(dir) / "manoeuvre.json").string(), j.dump(2) + "\n");
+  if (a.json) {
+    out << j.dump(2) << "\n";
+    return kOk;
+  }
+  out << "vesselsim manoeuvre " << a.type << ": " << scenario.name << "\n";
+  for (const auto& t : tests) {
+    out << "  " << t.name << ":";
+    for (const auto& [key, value] : t.figures.items()) {
+      if (value.is_number_float()) out << " " << key << " " << std::setprecision(4) << value.get<double>() << ",";
+    }
+    out << "\n    Nomoto: K " << t.nomoto.K << " rad/s per N m, T " << t.nomoto.T << " s; second order K " << t.nomoto.K2
+        << ", T1 " << t.nomoto.T1 << ", T2 " << t.nomoto.T2 << ", T3 " << t.nomoto.T3 << " s\n";
+  }
+  out << "  wrote " << (fs::path(dir) / "manoeuvre.json").string() << " and the logs\n";
+  return kOk;
+}
+
 }  // namespace
 
 int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -450,6 +493,16 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   analyze_cmd->add_option("--design", ap.design, "wn,zeta: design the gains by pole placement instead");
   analyze_cmd->add_flag("--json", ap.json, "print JSON");
 
+  ManoeuvreArgs man;
+  auto* man_cmd = app.add_subcommand("manoeuvre", "zig-zag, turning circle or yaw step on the 6-DOF boat, with Nomoto identification");
+  man_cmd->add_option("type", man.type, "zigzag, turn or step")->required()->check(CLI::IsMember({"zigzag", "turn", "step"}));
+  man_cmd->add_option("scenario", man.scenario, "scenario YAML file (its vessel and autopilot gains)")->required();
+  man_cmd->add_option("--angles", man.angles, "rudder degrees, comma-separated (zigzag default 10,20; step 10; turn 35)");
+  man_cmd->add_option("--approach", man.approach, "straight approach before the manoeuvre [s]")->check(CLI::Range(1.0, 3600.0));
+  man_cmd->add_option("--duration", man.duration, "duration after the approach [s]")->check(CLI::Range(5.0, 36000.0));
+  man_cmd->add_option("-o,--output", man.out_dir, "output folder (default runs/<scenario name>_<type>)");
+  man_cmd->add_flag("--json", man.json, "print JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -470,6 +523,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (rao_cmd->parsed()) return DoRao(rao, out);
     if (cal_cmd->parsed()) return DoCalibrate(cal, out);
     if (analyze_cmd->parsed()) return DoAutopilotAnalyze(ap, out);
+    if (man_cmd->parsed()) return DoManoeuvre(man, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return kBadInput;

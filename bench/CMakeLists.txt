@@ -6,3 +6,7 @@ target_compile_definitions(vesselsim_bench_decay PRIVATE VESSELSIM_SOURCE_DIR="$
 add_executable(vesselsim_bench_waves wave_run_bench.cpp)
 target_link_libraries(vesselsim_bench_waves PRIVATE vesselsim_sim benchmark::benchmark vesselsim_warnings)
 target_compile_definitions(vesselsim_bench_waves PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(vesselsim_bench_mission mission_run_bench.cpp)
+target_link_libraries(vesselsim_bench_mission PRIVATE vesselsim_sim benchmark::benchmark vesselsim_warnings)
+target_compile_definitions(vesselsim_bench_mission PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -62,7 +62,7 @@ AutopilotOutput Autopilot::Update(const SensorReadings& in) {
   // 1. What the boat believes.
   std::optional<double> heading;
   if (c.heading_source == HeadingSource::kCompass) {
-    heading = in.compass_heading;
+    if (in.compass_heading) heading = CompassAngle(*in.compass_heading - c.compass_mounting);
   } else if (velocity_.norm() > 0.2) {  // the GPS course means nothing at a standstill
     heading = std::atan2(velocity_.y(), velocity_.x());
   } else {
@@ -84,6 +84,8 @@ AutopilotOutput Autopilot::Update(const SensorReadings& in) {
     for (const HeadingStep& s : c.heading_schedule) {
       if (in.t >= s.t) heading_ref = s.heading;
     }
+  } else if (c.mode == AutopilotMode::kManoeuvre) {
+    if (position_) out.position = *position_;
   } else if (!position_) {
     surge = 0;  // no fix yet: hold the heading, wait
   } else {
@@ -121,7 +123,16 @@ AutopilotOutput Autopilot::Update(const SensorReadings& in) {
   out.heading_ref = CompassAngle(heading_ref);
 
   // 3. Heading control, 4. allocation and PWM.
-  const double yaw = heading_pid_.Update(WrapAngle(heading_ref - *heading), rate, c.period);
+  double yaw = heading_pid_.Update(WrapAngle(heading_ref - *heading), rate, c.period);
+  if (c.mode == AutopilotMode::kManoeuvre && in.t >= c.manoeuvre.start) {
+    const ManoeuvreConfig& m = c.manoeuvre;
+    if (m.kind == ManoeuvreConfig::Kind::kZigzag) {
+      const double change = WrapAngle(*heading - *heading_at_start_);
+      if (zigzag_sign_ > 0 && change >= m.switch_heading) zigzag_sign_ = -1;
+      if (zigzag_sign_ < 0 && change <= -m.switch_heading) zigzag_sign_ = 1;
+    }
+    yaw = zigzag_sign_ * m.yaw_moment;
+  }
   out.surge_request = surge;
   out.yaw_request = yaw;
   out.allocation = allocator_.Allocate(surge, 0.0, yaw);

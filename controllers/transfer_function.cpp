@@ -99,10 +99,10 @@ void StepResponse(const TransferFunction& g, double horizon, double dt, std::vec
   }
 }
 
-StepMetrics Metrics(const std::vector<double>& t, const std::vector<double>& y) {
+StepMetrics Metrics(const std::vector<double>& t, const std::vector<double>& y, double band, std::optional<double> final) {
   StepMetrics m;
   if (y.size() < 2) return m;
-  m.final_value = y.back();
+  m.final_value = final.value_or(y.back());
   const double f = m.final_value;
   const auto crossing = [&](double level) {
     for (std::size_t i = 1; i < y.size(); ++i) {
@@ -117,7 +117,7 @@ StepMetrics Metrics(const std::vector<double>& t, const std::vector<double>& y) 
   m.overshoot_pct = f != 0 ? std::max(0.0, 100 * (peak - f) / f) : 0.0;
   std::size_t last_out = 0;
   for (std::size_t i = 0; i < y.size(); ++i) {
-    if (std::abs(y[i] - f) > 0.02 * std::abs(f)) last_out = i;
+    if (std::abs(y[i] - f) > band * std::abs(f)) last_out = i;
   }
   m.settling_time_s = last_out + 1 < t.size() ? t[last_out + 1] : t.back();
   // Settled if the last tenth of the horizon stays in the band around the value the response tends to.

@@ -5,6 +5,27 @@
 
 namespace vesselsim::hydro {
 
+ThrusterSpec Btd150Spec() {
+  ThrusterSpec s;
+  s.diameter = 0.0635;
+  s.kt_forward = 0.30;
+  s.kt_reverse = 0.225;
+  s.kq = 0.045;
+  const double rated = 2.2 * 9.80665;  // [N]
+  s.max_rps = std::sqrt(rated / (s.kt_forward * 1000 * std::pow(s.diameter, 4)));
+  s.time_constant = 0.1;
+  return s;
+}
+
+ThrusterSpec T200Spec() {
+  ThrusterSpec s;
+  constexpr double kgf = 9.80665;
+  s.diameter = 0.076;
+  s.table_pwm = {1100, 1200, 1300, 1400, 1472, 1528, 1600, 1700, 1800, 1900};
+  s.table_thrust = {-4.07 * kgf, -2.71 * kgf, -1.44 * kgf, -0.48 * kgf, 0, 0, 0.60 * kgf, 1.82 * kgf, 3.42 * kgf, 5.25 * kgf};
+  return s;
+}
+
 Thruster::Thruster(ThrusterSpec spec) : spec_(std::move(spec)) { spec_.direction_B.normalize(); }
 
 double Thruster::Command(double pwm_us) const {
@@ -51,6 +72,14 @@ Wrench Thruster::Load(double thrust) const {
   Wrench w;
   w.force_B = thrust * spec_.direction_B;
   w.torque_B = spec_.position_B.cross(w.force_B);
+  return w;
+}
+
+Wrench Thruster::Reaction(double thrust, int spin) const {
+  const double kt = thrust >= 0 ? spec_.kt_forward : spec_.kt_reverse;
+  const double q = spec_.kq * spec_.diameter / kt * thrust;
+  Wrench w;
+  w.torque_B = -spin * q * spec_.direction_B;
   return w;
 }
 

@@ -5,6 +5,10 @@ add_library(vesselsim_sim
   scenario_loader.cpp
   mesh_file.cpp
   model_compiler.cpp
+  propulsion_compiler.cpp
+  sensors.cpp
+  autopilot_report.cpp
+  manoeuvre.cpp
   bullet_body.cpp
   simulator.cpp
   csv_table.cpp
@@ -16,5 +20,5 @@ add_library(vesselsim_sim
   run.cpp)
 target_include_directories(vesselsim_sim PUBLIC include)
 target_link_libraries(vesselsim_sim
-  PUBLIC vesselsim_hydro nlohmann_json::nlohmann_json yaml-cpp
+  PUBLIC vesselsim_hydro vesselsim_controllers nlohmann_json::nlohmann_json yaml-cpp PkgConfig::GEOGRAPHICLIB
   PRIVATE PkgConfig::BULLET assimp::assimp Threads::Threads vesselsim_warnings)

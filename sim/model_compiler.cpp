@@ -9,6 +9,7 @@
 #include "vesselsim/hydro/hull_shapes.hpp"
 #include "vesselsim/sim/mesh_file.hpp"
 #include "vesselsim/sim/model.hpp"
+#include "propulsion_compiler.hpp"
 
 namespace vesselsim::sim {
 namespace {
@@ -274,13 +275,9 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
   const VesselSpec& v = s.vessel;
 
   std::vector<Diagnostic> problems;
-  const double steps_per_log = 1.0 / (s.output.log_rate * m.dt);
-  if (steps_per_log < 1 - 1e-9 || std::abs(steps_per_log - std::round(steps_per_log)) > 1e-6 * steps_per_log) {
-    problems.push_back({s.log_rate_mark.file.empty() ? SourceMark{s.path, 0, 0, "outputs.log_rate_hz"} : s.log_rate_mark,
-                        "a log rate whose period is a whole multiple of dt_s = " + Fmt(m.dt) + " s",
-                        Fmt(s.output.log_rate) + " Hz (" + Fmt(steps_per_log) + " steps per row)", {}});
-  }
-  m.log_every = std::max(1, static_cast<int>(std::lround(steps_per_log)));
+  m.log_every = static_cast<int>(StepsPerPeriod(
+      s.output.log_rate, m.dt, s.log_rate_mark.file.empty() ? SourceMark{s.path, 0, 0, "outputs.log_rate_hz"} : s.log_rate_mark,
+      "outputs.log_rate_hz", problems));
   m.steps = static_cast<std::int64_t>(std::llround(s.simulation.duration / m.dt));
 
   VesselGeometry geometry = BuildVesselGeometry(v);
@@ -300,9 +297,10 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
     problems.push_back(AtVessel(v, "vessel.mass_properties", "a positive definite inertia tensor",
                                 "smallest principal moment " + Fmt(inertia_check.eigenvalues().minCoeff()) + " kg m^2"));
   }
+  m.cg_V = mv.cg;
+  CompilePropulsion(m, problems);
   if (!problems.empty()) throw InputError(problems);
 
-  m.cg_V = mv.cg;
   m.hull_B = geometry.hull_V;
   m.hull_B.Transform(Mat3::Identity(), -mv.cg);
   for (const auto& p : m.hull_B.vertices) m.hull_radius = std::max(m.hull_radius, p.norm());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "vesselsim/sim/autopilot_report.hpp"
 #include "vesselsim/sim/response_analysis.hpp"
 #include "vesselsim/sim/simulator.hpp"
 
@@ -26,6 +27,12 @@ std::vector<double> LogRow(const Model& m, const State& s, const StepForces& f) 
           hydro_wrench.force_B.x(), hydro_wrench.force_B.y(), hydro_wrench.force_B.z(),
           hydro_wrench.torque_B.x(), hydro_wrench.torque_B.y(), hydro_wrench.torque_B.z(),
           m.waves->Elevation(s.p_NB_N.x(), s.p_NB_N.y(), s.t)};
+}
+
+std::vector<double> FullLogRow(const Model& m, const State& s, const StepForces& f) {
+  std::vector<double> row = LogRow(m, s, f);
+  AppendControlRow(m, s, row);
+  return row;
 }
 
 // Time series of a wave run, sampled with the log, for the response statistics.
@@ -97,11 +104,12 @@ nlohmann::json Vector(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
-const std::vector<std::string>& LogColumns() {
-  static const std::vector<std::string> columns = {
+std::vector<std::string> LogColumns(const Model& m) {
+  std::vector<std::string> columns = {
       "t_s", "x_m", "y_m", "z_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg",
       "u_m_s", "v_m_s", "w_m_s", "p_deg_s", "q_deg_s", "r_deg_s",
       "fx_hydro_N", "fy_hydro_N", "fz_hydro_N", "mx_hydro_Nm", "my_hydro_Nm", "mz_hydro_Nm", "wave_elevation_m"};
+  for (const std::string& c : ControlColumns(m)) columns.push_back(c);
   return columns;
 }
 
@@ -174,20 +182,23 @@ RunResult Run(const std::shared_ptr<const Model>& model) {
   Simulator sim(model);
   const Model& m = *model;
   RunResult r;
-  r.log.columns = LogColumns();
+  r.log.columns = LogColumns(m);
   State s = sim.InitialState();
   const auto start = std::chrono::steady_clock::now();
   StepForces forces;
   sim.Acceleration(s, &forces);
-  r.log.rows.push_back(LogRow(m, s, forces));
+  r.log.rows.push_back(FullLogRow(m, s, forces));
   const bool waves = !m.waves->IsCalm();
   const double transient = m.scenario.analysis.transient >= 0 ? m.scenario.analysis.transient
                                                                : m.scenario.environment.waves.ramp + 10.0;
   ResponseRecord record;
+  const bool mission = m.autopilot && m.autopilot->mode == controllers::AutopilotMode::kMission;
+  MissionTracker tracker(m);
   while (s.step < m.steps && s.status == RunStatus::kOk) {
     forces = sim.Step(s);
+    if (mission) tracker.Add(s);
     if (s.status != RunStatus::kOk || s.step % m.log_every != 0) continue;
-    r.log.rows.push_back(LogRow(m, s, forces));
+    r.log.rows.push_back(FullLogRow(m, s, forces));
     if (waves && s.t >= transient) record.Add(m, s, sim.Acceleration(s));
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -236,6 +247,8 @@ RunResult Run(const std::shared_ptr<const Model>& model) {
                        {"tolerance_m", m.wave_model_tolerance_m}};
   }
   if (!r.decay_error.empty()) j["decay_error"] = r.decay_error;
+  if (m.autopilot) j["autopilot"] = AutopilotJson(m, r.log);
+  if (mission) j["mission"] = tracker.Json(s);
   const Vec3 euler = hydro::EulerFromRotation(s.q_NB.toRotationMatrix()) * kRadToDeg;
   j["final"] = {{"t_s", s.t}, {"position_m", Vector(s.p_NB_N)}, {"euler_deg", Vector(euler)}};
   return r;

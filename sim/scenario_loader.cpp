@@ -1,9 +1,11 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
+#include "vesselsim/controllers/local_tangent_plane.hpp"
 #include "vesselsim/sim/scenario.hpp"
 #include "vesselsim/sim/yaml_reader.hpp"
 
@@ -234,6 +236,192 @@ WavesSpec ReadWaves(YamlReader& w) {
   return spec;
 }
 
+// A name that must be one of `known` (a thruster, a sensor); unknown ones get a "did you mean".
+void CheckName(YamlReader& r, const std::string& key, const std::string& name, const std::vector<std::string>& known,
+               const std::string& what) {
+  if (std::find(known.begin(), known.end(), name) != known.end()) return;
+  std::string list, closest;
+  std::size_t best = 1000;
+  for (const auto& k : known) {
+    list += (list.empty() ? "" : ", ") + k;
+    const std::size_t d = EditDistance(name, k);
+    if (d < best) best = d, closest = k;
+  }
+  r.Error(key, "the name of a " + what + " (" + (list.empty() ? std::string("none defined") : list) + ")",
+          "'" + name + "'", best <= 3 ? "did you mean '" + closest + "'?" : "");
+}
+
+ThrusterMountSpec ReadThruster(YamlReader& r) {
+  ThrusterMountSpec t;
+  t.mark = r.Mark();
+  t.name = r.Text("name", "");
+  if (t.name.empty()) r.Error("name", "a name for the thruster", "no value");
+  t.model = r.Choice("model", {"btd150", "t200", "custom"}, "btd150");
+  t.spec = t.model == "t200" ? hydro::T200Spec() : hydro::Btd150Spec();
+  if (!r.Has("position_m")) r.Error("position_m", "a list of 3 numbers [x, y, z] in the vessel frame", "no value");
+  t.position = r.Vector3("position_m", Range::Between(-100, 100), Vec3::Zero());
+  t.azimuth = r.Number("azimuth_deg", Range::Between(-180, 180), 0.0) * kDeg;
+  t.spin = r.Integer("spin", -1, 1, 1);
+  if (t.spin == 0) r.Error("spin", "1 (right-handed propeller) or -1 (left-handed)", "0");
+  hydro::ThrusterSpec& s = t.spec;
+  s.name = t.name;
+  s.diameter = r.Number("diameter_m", Range::Positive(2), s.diameter);
+  s.kt_forward = r.Number("kt_forward", Range::Positive(2), s.kt_forward);
+  s.kt_reverse = r.Number("kt_reverse", Range::Positive(2), s.kt_reverse);
+  s.kq = r.Number("kq", Range::NonNegative(1), s.kq);
+  s.max_rps = r.Number("max_rps", Range::Positive(1000), s.max_rps);
+  s.time_constant = r.Number("time_constant_s", Range::NonNegative(10), s.time_constant);
+  const auto pwm = r.NumberList("pwm_range_us", Range::Between(500, 2500), {s.pwm_min, s.pwm_neutral, s.pwm_max});
+  const auto band = r.NumberList("deadband_us", Range::Between(500, 2500), {s.deadband_low, s.deadband_high});
+  if (pwm.size() != 3 || !(pwm[0] < pwm[1] && pwm[1] < pwm[2])) {
+    r.Error("pwm_range_us", "[min, neutral, max] pulse widths in increasing order", "another list");
+  } else if (band.size() != 2 || !(pwm[0] < band[0] && band[0] <= pwm[1] && pwm[1] <= band[1] && band[1] < pwm[2])) {
+    r.Error("deadband_us", "[low, high] around the neutral pulse width, inside the PWM range", "another list");
+  } else {
+    s.pwm_min = pwm[0], s.pwm_neutral = pwm[1], s.pwm_max = pwm[2];
+    s.deadband_low = band[0], s.deadband_high = band[1];
+  }
+  if (auto table = r.Map("table")) {
+    s.table_pwm = table->NumberList("pwm_us", Range::Between(500, 2500), {});
+    s.table_thrust = table->NumberList("thrust_N", Range::Between(-1e4, 1e4), {});
+    if (s.table_pwm.size() < 2 || s.table_pwm.size() != s.table_thrust.size()) {
+      table->Error("thrust_N", "as many thrusts as pulse widths (at least 2)", std::to_string(s.table_thrust.size()));
+    }
+    for (std::size_t i = 1; i < s.table_pwm.size() && i < s.table_thrust.size(); ++i) {
+      if (!(s.table_pwm[i] > s.table_pwm[i - 1]) || s.table_thrust[i] < s.table_thrust[i - 1]) {
+        table->Error("pwm_us", "increasing pulse widths with non-decreasing thrust", "a table that is not");
+        break;
+      }
+    }
+    table->Finish();
+  } else if (t.model == "custom") {
+    s.table_pwm.clear(), s.table_thrust.clear();
+  }
+  r.Finish();
+  return t;
+}
+
+// A sensor's rate [Hz], with its mark kept for the whole-multiple-of-dt check in Compile.
+double ReadRate(YamlReader& r, double fallback, SourceMark& mark) {
+  mark = r.MarkOf("rate_hz");
+  return r.Number("rate_hz", Range::Positive(1000), fallback);
+}
+
+SensorsSpec ReadSensors(YamlReader& r) {
+  SensorsSpec s;
+  if (auto g = r.Map("gps")) {
+    s.gps.enabled = g->Choice("enabled", {"true", "false"}, "true") == "true";
+    s.gps.rate = ReadRate(*g, s.gps.rate, s.gps.rate_mark);
+    s.gps.noise = g->Number("noise_m", Range::NonNegative(100), s.gps.noise);
+    s.gps.correlation_time = g->Number("correlation_time_s", Range::NonNegative(1e5), s.gps.correlation_time);
+    s.gps.antenna = g->Vector3("antenna_m", Range::Between(-100, 100), s.gps.antenna);
+    g->Finish();
+  }
+  if (auto c = r.Map("compass")) {
+    s.compass.enabled = c->Choice("enabled", {"true", "false"}, "true") == "true";
+    s.compass.rate = ReadRate(*c, s.compass.rate, s.compass.rate_mark);
+    s.compass.noise = c->Number("noise_deg", Range::NonNegative(90), s.compass.noise / kDeg) * kDeg;
+    s.compass.bias = c->Number("bias_deg", Range::Between(-180, 180), 0.0) * kDeg;
+    s.compass.mounting = c->Number("mounting_deg", Range::Between(-180, 180), 0.0) * kDeg;
+    c->Finish();
+  }
+  if (auto i = r.Map("imu")) {
+    s.imu.enabled = i->Choice("enabled", {"true", "false"}, "true") == "true";
+    s.imu.rate = ReadRate(*i, s.imu.rate, s.imu.rate_mark);
+    s.imu.gyro_noise = i->Number("gyro_noise_deg_s", Range::NonNegative(100), s.imu.gyro_noise / kDeg) * kDeg;
+    s.imu.gyro_bias = i->Number("gyro_bias_deg_s", Range::Between(-100, 100), 0.0) * kDeg;
+    i->Finish();
+  }
+  r.Finish();
+  return s;
+}
+
+// The autopilot section; thruster and sensor names are checked against the vessel.
+AutopilotSpec ReadAutopilot(YamlReader& r, const VesselSpec& vessel, const OriginSpec& origin) {
+  AutopilotSpec a;
+  a.enabled = true;
+  a.mark = r.Mark();
+  a.rate = ReadRate(r, a.rate, a.rate_mark);
+  a.mode = r.Choice("mode", {"heading", "mission", "manoeuvre"}, a.mode);
+  a.heading_sensor = r.Text("heading_sensor", a.heading_sensor);
+  CheckName(r, "heading_sensor", a.heading_sensor, {"compass", "gps"}, "heading sensor");
+  a.rate_sensor = r.Text("rate_sensor", a.rate_sensor);
+  CheckName(r, "rate_sensor", a.rate_sensor, {"imu", "compass"}, "yaw-rate sensor");
+  std::vector<std::string> thruster_names;
+  for (const auto& t : vessel.thrusters) thruster_names.push_back(t.name);
+  a.thrusters = r.TextList("thrusters");
+  for (const auto& name : a.thrusters) CheckName(r, "thrusters", name, thruster_names, "thruster of the vessel");
+  if (vessel.thrusters.empty()) r.Error("mode", "a vessel with thrusters (vessel.thrusters) to drive", "none");
+  if (auto h = r.Map("heading")) {
+    const Range gain = Range::Between(-1e6, 1e6);
+    a.kp = h->OptionalNumber("kp", gain);
+    a.ki = h->OptionalNumber("ki", gain);
+    a.kd = h->OptionalNumber("kd", gain);
+    if (a.kp || a.ki || a.kd) {
+      a.kp = a.kp.value_or(0), a.ki = a.ki.value_or(0), a.kd = a.kd.value_or(0);
+    }
+    a.wn = h->Number("wn_rad_s", Range::Positive(100), a.wn);
+    a.zeta = h->Number("zeta", Range::Positive(10), a.zeta);
+    a.derivative_filter = h->Number("derivative_filter_s", Range::NonNegative(10), a.derivative_filter);
+    h->Finish();
+  }
+  if (!a.kp && !(vessel.nomoto.K && vessel.nomoto.T)) {
+    r.Error("heading", "gains kp, ki, kd, or a vessel with a Nomoto model (vessel.nomoto K, T) to design them on",
+            "neither", "identify one with `vesselsim manoeuvre step SCENARIO`");
+  }
+  a.cruise_surge = r.Number("cruise_surge_N", Range::NonNegative(1e5), a.cruise_surge);
+  if (auto g = r.Map("guidance")) {
+    a.lookahead = g->Number("lookahead_m", Range::Positive(1e4), a.lookahead);
+    a.slow_radius = g->Number("slow_radius_m", Range::Positive(1e4), a.slow_radius);
+    a.hold_gain = g->Number("hold_gain_N_m", Range::NonNegative(1e5), a.hold_gain);
+    a.hold_damping = g->Number("hold_damping_Ns_m", Range::NonNegative(1e5), a.hold_damping);
+    g->Finish();
+  }
+  for (auto& step : r.MapList("heading_steps")) {
+    AutopilotSpec::Step st;
+    st.t = step.Number("t_s", Range::NonNegative(1e7));
+    st.heading = step.Number("heading_deg", Range::Between(-360, 360)) * kDeg;
+    step.Finish();
+    a.heading_steps.push_back(st);
+  }
+  if (auto m = r.Map("mission")) {
+    a.acceptance_radius = m->Number("acceptance_radius_m", Range::Positive(1e4), a.acceptance_radius);
+    a.leg_timeout = m->Number("leg_timeout_s", Range::Positive(1e7), a.leg_timeout);
+    a.max_range = m->Number("max_range_m", Range::Positive(1e6), a.max_range);
+    a.return_home = m->Choice("return_home", {"true", "false"}, "true") == "true";
+    const controllers::LocalTangentPlane plane(origin.latitude, origin.longitude);
+    for (auto& w : m->MapList("waypoints")) {
+      WaypointSpec wp;
+      wp.mark = w.Mark();
+      wp.name = w.Text("name", "waypoint_" + std::to_string(a.waypoints.size() + 1));
+      wp.latitude = w.Number("latitude_deg", Range::Between(-90, 90)) * kDeg;
+      wp.longitude = w.Number("longitude_deg", Range::Between(-180, 180)) * kDeg;
+      wp.hold = w.Number("hold_s", Range::NonNegative(1e6), 0.0);
+      const double range = plane.NorthEast(wp.latitude, wp.longitude).norm();
+      if (range > a.max_range) {
+        w.Error("latitude_deg", "a waypoint within mission.max_range_m = " + std::to_string(static_cast<int>(a.max_range)) +
+                                    " m of the origin (environment.origin)",
+                std::to_string(static_cast<long>(range)) + " m away", "check the sign and order of latitude/longitude");
+      }
+      w.Finish();
+      a.waypoints.push_back(wp);
+    }
+    if (a.waypoints.empty()) m->Error("waypoints", "a list of waypoints with latitude_deg, longitude_deg", "none");
+    m->Finish();
+  } else if (a.mode == "mission") {
+    r.Error("mission", "a mission with waypoints for mode: mission", "no value");
+  }
+  if (auto m = r.Map("manoeuvre")) {
+    a.manoeuvre = m->Choice("type", {"step", "zigzag", "turn"}, a.manoeuvre);
+    a.manoeuvre_start = m->Number("start_s", Range::NonNegative(1e6), a.manoeuvre_start);
+    a.delta = m->Number("delta_deg", {0, 35, true, false}, a.delta / kDeg) * kDeg;
+    a.switch_heading = m->Number("switch_heading_deg", {0, 180, true, true}, a.switch_heading / kDeg) * kDeg;
+    m->Finish();
+  }
+  r.Finish();
+  return a;
+}
+
 VesselSpec ReadVessel(YamlReader& v) {
   VesselSpec spec;
   spec.mark = v.Mark();
@@ -249,6 +437,19 @@ VesselSpec ReadVessel(YamlReader& v) {
     m->Finish();
   }
   for (auto& item : v.MapList("masses")) spec.masses.push_back(ReadMassItem(item, true));
+  for (auto& t : v.MapList("thrusters")) {
+    spec.thrusters.push_back(ReadThruster(t));
+    for (std::size_t i = 0; i + 1 < spec.thrusters.size(); ++i) {
+      if (spec.thrusters[i].name == spec.thrusters.back().name) t.Error("name", "a name no other thruster has", "'" + spec.thrusters.back().name + "' again");
+    }
+  }
+  if (auto sensors = v.Map("sensors")) spec.sensors = ReadSensors(*sensors);
+  if (auto n = v.Map("nomoto")) {
+    spec.nomoto.mark = n->Mark();
+    spec.nomoto.K = n->Number("K_rad_s_per_Nm", Range::Between(-1e3, 1e3));
+    spec.nomoto.T = n->Number("T_s", Range::Positive(1e4));
+    n->Finish();
+  }
   for (auto& point : v.MapList("points")) {
     NamedPoint p;
     p.name = point.Text("name", "");
@@ -359,6 +560,12 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
     s.environment.water_density = e->Number("water_density_kg_m3", Range::Between(500, 2000), s.environment.water_density);
     s.environment.gravity = e->Number("gravity_m_s2", Range::Positive(100), s.environment.gravity);
     s.environment.depth = e->Number("depth_m", Range::Positive(12000), s.environment.depth);
+    if (auto o = e->Map("origin")) {
+      s.environment.origin.latitude = o->Number("latitude_deg", Range::Between(-89, 89)) * kDeg;
+      s.environment.origin.longitude = o->Number("longitude_deg", Range::Between(-180, 180)) * kDeg;
+      s.environment.origin.height = o->Number("height_m", Range::Between(-500, 9000), s.environment.origin.height);
+      o->Finish();
+    }
     if (auto w = e->Map("waves")) s.environment.waves = ReadWaves(*w);
     if (auto wind = e->Map("wind")) {
       WindSpec& ws = s.environment.wind;
@@ -402,6 +609,7 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
     s.analysis.transient = a->Number("transient_s", Range::NonNegative(1e6), -1.0);
     a->Finish();
   }
+  if (auto a = top.Map("autopilot")) s.autopilot = ReadAutopilot(*a, s.vessel, s.environment.origin);
   top.Finish();
   diag.ThrowIfAny();
   return s;

@@ -36,6 +36,10 @@ State Simulator::InitialState() const {
   s.p_NB_N = eq.pose.p_NB_N + Vec3(0, 0, init.heave);
   s.q_NB = Eigen::Quaterniond(
       hydro::RotationFromEuler(eq.roll + init.roll, eq.pitch + init.pitch, init.heading));
+  s.thrust.assign(m.thrusters.size(), 0.0);
+  for (const hydro::Thruster& t : m.thrusters) s.pwm.push_back(t.spec().pwm_neutral);
+  s.sensors = InitialSensorState(m.scenario.simulation.seed);
+  if (m.autopilot) s.autopilot.emplace(*m.autopilot);
   return s;
 }
 
@@ -62,6 +66,10 @@ Vec6 Simulator::Acceleration(const State& state, StepForces* forces) const {
     const WindSpec& ws = m.scenario.environment.wind;
     f.wind = hydro::WindLoad(m.dry, air_B, ws.air_density, ws.cd);
   }
+  for (std::size_t i = 0; i < m.thrusters.size(); ++i) {
+    f.thrust += m.thrusters[i].Load(state.thrust[i]);
+    f.thrust += m.thrusters[i].Reaction(state.thrust[i], m.thruster_spin[i]);
+  }
   f.gravity.force_B = pose.R_NB.transpose() * Vec3(0, 0, m.mass.mass * m.g);
   // The added-mass part of the wave-inertia force, M_A nu_dot_water (Morison's Ca term: the
   // Froude-Krylov part is in the pressure), with the water's mean acceleration over the hull.
@@ -77,22 +85,35 @@ Vec6 Simulator::Acceleration(const State& state, StepForces* forces) const {
   Vec6 coriolis_added;  // C_A(nu_r) nu_r = [-a1 x w; -a1 x v_r - a2 x w]
   coriolis_added << -a1.cross(w), -a1.cross(vr) - a2.cross(w);
   const Vec6 tau = f.hydrostatic.AsVector() + f.damping.AsVector() + f.gravity.AsVector() + f.wave_inertia.AsVector() +
-                   f.wind.AsVector();
+                   f.wind.AsVector() + f.thrust.AsVector();
   if (forces) *forces = f;
   return m.total_mass_inverse * (tau - coriolis - coriolis_added);
+}
+
+void Simulator::UpdateControl(State& s) const {
+  const Model& m = *model_;
+  if (m.thrusters.empty()) return;
+  SampleSensors(m.sensors, s, m.dt, s.sensors);
+  if (s.autopilot && s.step % m.autopilot_every == 0) {
+    // The firmware sees the sensor readings and nothing else of the state.
+    s.autopilot_output = s.autopilot->Update(s.sensors.latest);
+    for (std::size_t j = 0; j < m.autopilot_thrusters.size(); ++j) s.pwm[m.autopilot_thrusters[j]] = s.autopilot_output.pwm[j];
+  }
+  for (std::size_t i = 0; i < m.thrusters.size(); ++i) s.thrust[i] = m.thrusters[i].Respond(s.thrust[i], s.pwm[i], m.rho, m.dt);
 }
 
 StepForces Simulator::Step(State& state) {
   const Model& m = *model_;
   StepForces forces;
-  const Vec6 nu_dot = Acceleration(state, &forces);
+  State next = state;
+  UpdateControl(next);
+  const Vec6 nu_dot = Acceleration(next, &forces);
   const Mat3 R = state.q_NB.toRotationMatrix();
   const Vec6 nu = state.BodyVelocity();
   // World-frame force and torque that give Bullet's body (mass m, principal inertia I_b) the
   // acceleration solved above: m R (v_dot + w x v) and R I_b w_dot.
   const Vec3 force_N = m.mass.mass * R * (nu_dot.head<3>() + nu.tail<3>().cross(nu.head<3>()));
   const Vec3 torque_N = R * body_.inertia().cwiseProduct(nu_dot.tail<3>());
-  State next = state;
   body_.Step(next, force_N, torque_N, m.dt);
   next.step = state.step + 1;
   next.t = static_cast<double>(next.step) * m.dt;

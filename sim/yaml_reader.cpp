@@ -212,6 +212,25 @@ std::vector<double> YamlReader::NumberList(const std::string& key, const Range& 
   return ok ? out : fallback;
 }
 
+std::vector<std::string> YamlReader::TextList(const std::string& key) {
+  const auto f = Find(key);
+  if (!f) return {};
+  if (!f->node.IsSequence()) {
+    diagnostics_->Add({MarkOfNode(f->node, f->layer->file, KeyPath(key)), "a list of names", DescribeNode(f->node), {}});
+    return {};
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < f->node.size(); ++i) {
+    if (!f->node[i].IsScalar()) {
+      diagnostics_->Add({MarkOfNode(f->node[i], f->layer->file, KeyPath(key) + "[" + std::to_string(i) + "]"), "a name",
+                         DescribeNode(f->node[i]), {}});
+      continue;
+    }
+    out.push_back(f->node[i].Scalar());
+  }
+  return out;
+}
+
 Eigen::Vector3d YamlReader::Vector3(const std::string& key, const Range& range, const Eigen::Vector3d& fallback) {
   const bool present = Has(key);
   const auto list = NumberList(key, range, {fallback.x(), fallback.y(), fallback.z()});

@@ -27,14 +27,17 @@ vesselsim_test_suite(vesselsim_sim_tests unit
   sim/simulator_test.cpp
   sim/decay_analysis_test.cpp
   sim/csv_table_test.cpp
-  sim/atomic_file_test.cpp)
+  sim/atomic_file_test.cpp
+  sim/sensors_test.cpp
+  sim/autopilot_input_test.cpp)
 target_link_libraries(vesselsim_sim_tests PRIVATE vesselsim_sim)
 
 vesselsim_test_suite(vesselsim_regression_tests regression
   sim/free_decay_regression_test.cpp
   sim/paper_tables_test.cpp
   sim/seakeeping_test.cpp
-  sim/damping_calibration_test.cpp)
+  sim/damping_calibration_test.cpp
+  sim/autopilot_regression_test.cpp)
 target_link_libraries(vesselsim_regression_tests PRIVATE vesselsim_sim)
 
 vesselsim_test_suite(vesselsim_cli_tests cli

@@ -35,6 +35,15 @@ masses:
   - {name: electronics_box, mass_kg: 1.0, position_m: [0.0, 0.0, -0.527], size_m: [0.30, 0.20, 0.12]}
   - {name: ph_probe_casing, mass_kg: 0.15, position_m: [0.40, -0.40, -0.12], size_m: [0.04, 0.04, 0.20]}
   - {name: ec_probe_casing, mass_kg: 0.15, position_m: [-0.40, 0.40, -0.12], size_m: [0.04, 0.04, 0.20]}
+thrusters:           # four Seabotix BTD150 under the pontoon ends, straight ahead: differential steering
+  - {name: port_fore, model: btd150, position_m: [0.45, -0.40, 0.03], spin: 1}
+  - {name: starboard_fore, model: btd150, position_m: [0.45, 0.40, 0.03], spin: -1}
+  - {name: port_aft, model: btd150, position_m: [-0.45, -0.40, 0.03], spin: -1}
+  - {name: starboard_aft, model: btd150, position_m: [-0.45, 0.40, 0.03], spin: 1}
+sensors:             # u-blox NEO-6M class GPS, HMC5883L class compass, MPU-6050 class gyro
+  gps: {rate_hz: 5, noise_m: 1.0, correlation_time_s: 20, antenna_m: [0.0, 0.0, -0.65]}
+  compass: {rate_hz: 10, noise_deg: 1.0, bias_deg: 0.0}
+  imu: {rate_hz: 50, gyro_noise_deg_s: 0.3}
 points:              # where the paper measured bow and stern responses, and the pH probe's casing
   - {name: bow, position_m: [0.45, 0.0, -0.466]}
   - {name: stern, position_m: [-0.45, 0.0, -0.466]}
@@ -46,3 +55,6 @@ payload:
 damping:
   ratio: {heave: 0.05, roll: 0.02, pitch: 0.03}
   time_constant_s: {surge: 5.0, sway: 5.0, yaw: 5.0}
+nomoto:              # first-order yaw model, yaw moment in, from `vesselsim manoeuvre zigzag` (10/10)
+  K_rad_s_per_Nm: 0.22
+  T_s: 1.96

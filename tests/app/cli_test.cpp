@@ -199,5 +199,28 @@ TEST(Cli, UsageErrorsExitWith2) {
   EXPECT_EQ(Cli({"--help"}).code, 0);
 }
 
+TEST(Cli, ManoeuvreJsonHasTheContractKeys) {
+  const fs::path dir = TempDir("manoeuvre");
+  const Result r = Cli({"manoeuvre", "step", testing::SourcePath("scenarios/swath_zigzag.yaml"), "--duration", "20", "-o",
+                        dir.string(), "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"K", "T", "T1", "T2", "T3"}) EXPECT_TRUE(j["nomoto"].contains(key)) << key;
+  EXPECT_TRUE(fs::exists(dir / "manoeuvre.json"));
+  EXPECT_TRUE(fs::exists(dir / "log_1.csv"));
+  EXPECT_EQ(Cli({"manoeuvre", "spin", testing::SourcePath("scenarios/swath_zigzag.yaml")}).code, 2);
+  EXPECT_EQ(Cli({"manoeuvre", "zigzag", testing::SourcePath("scenarios/swath_roll_decay.yaml")}).code, 2);  // no autopilot
+}
+
+TEST(Cli, MissionRunAddsTheMissionToTheSummary) {
+  const fs::path dir = TempDir("mission");
+  ASSERT_EQ(Cli({"run", testing::SourcePath("scenarios/swath_sungai_pasu_mission.yaml"), "-o", dir.string(), "-q",
+                 "--duration", "60"}).code, 0);
+  const auto j = ReadJson(dir / "summary.json");
+  const auto& w = j["mission"]["waypoints"].at(0);
+  for (const char* key : {"reached", "time_s", "closest_approach_m"}) EXPECT_TRUE(w.contains(key)) << key;
+  EXPECT_TRUE(w["reached"].get<bool>());
+}
+
 }  // namespace
 }  // namespace vesselsim::app

@@ -32,16 +32,20 @@ TEST(Thruster, CommandPathHasADeadBandAndSaturates) {
 
 TEST(Thruster, MeasuredTableInterpolatesTheT200Data) {
   // REFERENCES.md: Blue Robotics T200 at 16 V, PWM us -> kgf.
-  ThrusterSpec s;
-  s.table_pwm = {1100, 1200, 1300, 1400, 1472, 1528, 1600, 1700, 1800, 1900};
-  for (double kgf : {-4.07, -2.71, -1.44, -0.48, 0.0, 0.0, 0.60, 1.82, 3.42, 5.25}) s.table_thrust.push_back(kgf * kKgf);
-  const Thruster t(s);
+  const Thruster t(T200Spec());
   EXPECT_NEAR(t.TargetThrust(1700, kRho), 1.82 * kKgf, 1e-12);
   EXPECT_NEAR(t.TargetThrust(1750, kRho), 0.5 * (1.82 + 3.42) * kKgf, 1e-12);
   EXPECT_NEAR(t.TargetThrust(1100, kRho), -4.07 * kKgf, 1e-12);
   EXPECT_EQ(t.TargetThrust(1510, kRho), 0.0);
   // Reverse is weaker than forward at the same distance from neutral.
   EXPECT_LT(std::abs(t.TargetThrust(1300, kRho)), std::abs(t.TargetThrust(1700, kRho)));
+}
+
+TEST(Thruster, Btd150PresetGivesItsRatedThrust) {
+  // 2.2 kgf forward at full command (REFERENCES.md), reverse 75 % of it (assumed, see thruster.hpp).
+  const Thruster t(Btd150Spec());
+  EXPECT_NEAR(t.TargetThrust(1900, kRho), 2.2 * kKgf, 0.01);
+  EXPECT_NEAR(t.TargetThrust(1100, kRho), -0.75 * 2.2 * kKgf, 0.01);
 }
 
 TEST(Thruster, FirstOrderResponseReaches63PercentAtItsTimeConstant) {

@@ -70,4 +70,14 @@ inline std::string SwathScenario(const std::string& initial, double payload_kg =
          ", seed: 1}\noutputs: {log_rate_hz: 100}\n";
 }
 
+// The default SWATH with its autopilot section `autopilot` (YAML, one mapping) in calm water at
+// dt 5 ms, origin on Sungai Pasu.
+inline std::string AutopilotScenario(const std::string& autopilot, double duration = 40, const std::string& extra = "") {
+  return "name: autopilot_test\nvessel:\n  from: " + SourcePath("assets/vessels/paper_swath.yaml") +
+         "\n  payload: {mass_kg: 2.5, position_m: [0.0, 0.0, -0.517], size_m: [0.25, 0.25, 0.10]}\n"
+         "environment:\n  origin: {latitude_deg: 3.2513, longitude_deg: 101.7363}\n" + extra +
+         "simulation: {dt_s: 0.005, duration_s: " + std::to_string(duration) + ", seed: 1}\n"
+         "outputs: {log_rate_hz: 20}\nautopilot: " + autopilot + "\n";
+}
+
 }  // namespace vesselsim::testing

@@ -53,7 +53,18 @@ struct HeadingStep {
   double heading = 0;  // [rad]
 };
 
-enum class AutopilotMode { kHeading, kMission };
+enum class AutopilotMode { kHeading, kMission, kManoeuvre };
+
+// An open-loop manoeuvre flown by the firmware, as a helmsman would (ITTC 7.5-04-02-01): approach
+// at cruise thrust holding the initial heading, then at `start` a constant yaw moment (step, turn),
+// or one reversed each time the heading passes +-switch_heading from the initial one (zig-zag).
+struct ManoeuvreConfig {
+  enum class Kind { kStep, kZigzag };
+  Kind kind = Kind::kStep;
+  double start = 20;           // [s]
+  double yaw_moment = 0;       // [N m] the "rudder" command, positive to starboard
+  double switch_heading = 0;   // [rad] zig-zag
+};
 enum class HeadingSource { kCompass, kGpsCourse };
 enum class RateSource { kGyro, kHeadingDifference };
 
@@ -73,6 +84,8 @@ struct AutopilotConfig {
   double speed_filter_s = 2.0;         // [s] low-pass of the GPS-derived velocity
   double home_latitude = 0, home_longitude = 0;  // [rad] the origin the waypoints are planned from
   MissionConfig mission;
+  ManoeuvreConfig manoeuvre;
+  double compass_mounting = 0;         // [rad] the compass's forward axis clockwise from the bow, as installed
   std::vector<ThrusterGeometry> thrusters;
   std::vector<PwmCalibration> calibration;   // one per thruster
 };
@@ -118,6 +131,7 @@ class Autopilot {
   double rate_from_heading_ = 0;
   double hold_heading_ = 0;
   bool hold_heading_set_ = false;
+  double zigzag_sign_ = 1;
 };
 
 }  // namespace vesselsim::controllers

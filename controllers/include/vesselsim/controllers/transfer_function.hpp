@@ -32,14 +32,17 @@ TransferFunction UnityFeedback(const TransferFunction& open_loop);
 struct StepMetrics {
   double rise_time_s = 0;      // 10 % to 90 % of the final value
   double overshoot_pct = 0;    // above the final value
-  double settling_time_s = 0;  // last entry into the 2 % band
+  double settling_time_s = 0;  // last entry into the settling band (2 % unless asked otherwise)
   double final_value = 0;
   bool settled = false;        // within 2 % at the end of the simulated horizon
 };
 // The unit step response of a proper, stable transfer function, simulated in controllable canonical
 // form with RK4 at step dt up to `horizon` seconds: t and y.
 void StepResponse(const TransferFunction& g, double horizon, double dt, std::vector<double>& t, std::vector<double>& y);
-StepMetrics Metrics(const std::vector<double>& t, const std::vector<double>& y);
+// band: the settling band as a fraction of the final value; final: the value the response should
+// reach (a measured, noisy response: its set point) instead of its last sample.
+StepMetrics Metrics(const std::vector<double>& t, const std::vector<double>& y, double band = 0.02,
+                    std::optional<double> final = std::nullopt);
 
 struct Margins {
   std::optional<double> gain_margin_db, phase_crossover_rad_s;  // where the phase is -180 deg

@@ -27,6 +27,16 @@ struct ThrusterSpec {
   std::vector<double> table_pwm, table_thrust;                 // optional measured table [us], [N]
 };
 
+// Presets (REFERENCES.md, propulsion).
+// Seabotix BTD150, the paper's thruster: about 2.2 kgf (21.6 N) forward at its 80 W rating (a
+// secondary source; Seabotix's sheet is not in our references). Assumed where nothing is published:
+// a 63.5 mm propeller with K_T 0.30 forward and 0.225 reverse (reverse 75 % of forward, like the
+// T200's 4.07 / 5.25 kgf), n_max = sqrt(21.6 / (K_T rho D^4)) = 66.5 rev/s at rho 1000, K_Q 0.045,
+// the T200's PWM range and dead band, Fossen's 0.1 s lag.
+ThrusterSpec Btd150Spec();
+// Blue Robotics T200 at 16 V with its measured PWM-thrust table (1100-1900 us, dead band 1472-1528).
+ThrusterSpec T200Spec();
+
 // Copyable value: the spec and nothing else; the thrust state lives with the caller.
 class Thruster {
  public:
@@ -43,6 +53,9 @@ class Thruster {
   double Respond(double thrust, double pwm_us, double rho, double dt) const;
   // The thrust's force and moment about the CG, body axes.
   Wrench Load(double thrust) const;
+  // The propeller's reaction torque for a thrust, from Q / T = K_Q D / K_T (eqs. 14-15 at the same n):
+  // -spin Q about the thrust direction (spin +1 for a right-handed propeller).
+  Wrench Reaction(double thrust, int spin) const;
 
   const ThrusterSpec& spec() const { return spec_; }
 

@@ -14,7 +14,11 @@
 #include "vesselsim/hydro/hydrostatics.hpp"
 #include "vesselsim/hydro/mass_properties.hpp"
 #include "vesselsim/hydro/wave_field.hpp"
+#include "vesselsim/controllers/autopilot.hpp"
+#include "vesselsim/controllers/heading_pid.hpp"
+#include "vesselsim/hydro/thruster.hpp"
 #include "vesselsim/sim/scenario.hpp"
+#include "vesselsim/sim/sensors.hpp"
 
 namespace vesselsim::sim {
 
@@ -60,6 +64,15 @@ struct Model {
   hydro::PaperDrag paper_drag;                          // paper
   std::shared_ptr<const hydro::Wind> wind;              // null without wind
   hydro::DryProfile dry;                                // at equilibrium, for the wind load
+  std::vector<hydro::Thruster> thrusters;  // positions in the body frame
+  std::vector<int> thruster_spin;          // +1 / -1 (scenario.hpp)
+  SensorSuite sensors;
+  // The firmware's configuration (null without an autopilot), its period in physics steps, and which
+  // model thruster each of the autopilot's outputs drives.
+  std::shared_ptr<const controllers::AutopilotConfig> autopilot;
+  std::int64_t autopilot_every = 0;
+  std::vector<std::size_t> autopilot_thrusters;
+  controllers::PidGains heading_gains;      // as given or designed on the vessel's Nomoto model
   std::vector<NamedPoint> points_B;    // reported points, body frame; bow and stern by default
   std::vector<std::string> warnings;   // valid but doubtful input (a sea too steep for linear theory)
   // The wave model of the pressure integration: how many stations, and its estimated RMS error in

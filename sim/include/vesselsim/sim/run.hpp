@@ -14,7 +14,7 @@
 namespace vesselsim::sim {
 
 struct RunResult {
-  CsvTable log;                // one row per log period: see LogColumns()
+  CsvTable log;                // one row per log period: see LogColumns(model)
   State final_state;
   double wall_time_s = 0;
   std::optional<DecayResult> decay;
@@ -23,8 +23,9 @@ struct RunResult {
 };
 
 // Log columns, each with its unit: time, NED position of the CG, heave from equilibrium, ZYX Euler
-// angles, body velocities, and the hydrodynamic force and moment (pressure + damping) in body axes.
-const std::vector<std::string>& LogColumns();
+// angles, body velocities, the hydrodynamic force and moment (pressure + damping) in body axes, the
+// wave elevation at the CG, then the thrusters' and the autopilot's columns (autopilot_report.hpp).
+std::vector<std::string> LogColumns(const Model& model);
 
 // Runs to the end or until the state goes bad (status in the result).
 RunResult Run(const std::shared_ptr<const Model>& model);

@@ -16,6 +16,7 @@
 
 #include "vesselsim/hydro/added_mass.hpp"
 #include "vesselsim/hydro/linear_waves.hpp"
+#include "vesselsim/hydro/thruster.hpp"
 #include "vesselsim/sim/input_error.hpp"
 
 namespace vesselsim::sim {
@@ -97,8 +98,61 @@ struct NamedPoint {
   Vec3 position = Vec3::Zero();  // [m] in V
 };
 
+// A thruster on its mount: a preset (btd150, t200) or custom numbers, placed in the vessel frame and
+// pointing `azimuth` from the bow towards starboard in the horizontal plane.
+struct ThrusterMountSpec {
+  std::string name;
+  std::string model = "btd150";
+  Vec3 position = Vec3::Zero();  // [m] in V
+  double azimuth = 0;            // [rad]
+  int spin = 1;                  // +1: right-handed propeller (reaction torque about -direction), -1: left
+  hydro::ThrusterSpec spec;      // the preset's numbers with the scenario's overrides (position in V)
+  SourceMark mark;
+};
+
+// Sensors as the boat's drivers deliver them. Rates are in Hz and must divide the physics rate.
+struct GpsSpec {
+  bool enabled = true;
+  double rate = 5;                // [Hz] (u-blox NEO-6M class receivers: 1-5 Hz)
+  double noise = 1.0;             // [m] 1-sigma per horizontal axis
+  double correlation_time = 20;   // [s] first-order Gauss-Markov wander of the fix; 0: white noise
+  Vec3 antenna = Vec3::Zero();    // [m] in V
+  SourceMark rate_mark;
+};
+struct CompassSpec {
+  bool enabled = true;
+  double rate = 10;               // [Hz]
+  double noise = 1.0 * 3.141592653589793 / 180;  // [rad] 1-sigma
+  double bias = 0;                // [rad] constant error (uncompensated hard iron)
+  double mounting = 0;            // [rad] the sensor's forward axis, clockwise from the bow
+  SourceMark rate_mark;
+};
+struct ImuSpec {
+  bool enabled = true;
+  double rate = 50;               // [Hz]
+  double gyro_noise = 0.3 * 3.141592653589793 / 180;  // [rad/s] 1-sigma
+  double gyro_bias = 0;           // [rad/s]
+  SourceMark rate_mark;
+};
+struct SensorsSpec {
+  GpsSpec gps;
+  CompassSpec compass;
+  ImuSpec imu;
+};
+
+// First-order Nomoto model of the vessel, yaw moment in: r / N = K / (1 + T s) (from
+// `vesselsim manoeuvre`); the autopilot designs its heading gains on it.
+struct NomotoSpec {
+  std::optional<double> K;  // [rad/s per N m]
+  std::optional<double> T;  // [s]
+  SourceMark mark;
+};
+
 struct VesselSpec {
   std::string name;
+  std::vector<ThrusterMountSpec> thrusters;
+  SensorsSpec sensors;
+  NomotoSpec nomoto;
   std::vector<NamedPoint> points;
   HullSpec hull;
   double pvc_density = 1400;   // [kg/m^3] (rigid PVC, ASTM D1784 class 12454: 1.40 g/cm^3)
@@ -138,7 +192,15 @@ struct WindSpec {
   double cd = 1.0;             // drag coefficient of the dry area
 };
 
+// Where the NED origin lies on the earth (the mission's home point).
+struct OriginSpec {
+  double latitude = 3.2513 * 3.141592653589793 / 180;    // [rad] default: Sungai Pasu at IIUM Gombak
+  double longitude = 101.7363 * 3.141592653589793 / 180; // [rad]
+  double height = 60;                                    // [m] above the WGS84 ellipsoid
+};
+
 struct EnvironmentSpec {
+  OriginSpec origin;
   double water_density = 1000;  // [kg/m^3] fresh water
   double gravity = 9.81;        // [m/s^2]
   double depth = 100;           // [m] water depth (finite-depth waves)
@@ -169,6 +231,42 @@ struct AnalysisSpec {
   double transient = -1;       // [s] response statistics start here; < 0: the wave ramp + 10 s
 };
 
+struct WaypointSpec {
+  std::string name;
+  double latitude = 0, longitude = 0;  // [rad]
+  double hold = 0;                     // [s] station keeping while the sample is taken
+  SourceMark mark;
+};
+
+// The embedded autopilot (controllers/autopilot.hpp) and what it is told to do.
+struct AutopilotSpec {
+  bool enabled = false;
+  double rate = 10;                    // [Hz] loop rate
+  SourceMark rate_mark, mark;
+  std::string mode = "heading";        // heading, mission, manoeuvre
+  std::string heading_sensor = "compass", rate_sensor = "imu";  // compass or gps; imu or compass
+  std::vector<std::string> thrusters;  // the thrusters it drives (empty: all); the others stay off
+  // Heading PID: explicit gains, or designed on the vessel's Nomoto model at (wn, zeta).
+  std::optional<double> kp, ki, kd;    // [N m/rad], [N m/(rad s)], [N m s/rad]
+  double wn = 2.0, zeta = 1.0;         // [rad/s], [-] (fast enough to hold the open-loop unstable SWATH)
+  double derivative_filter = 0.05;     // [s]
+  double cruise_surge = 20;            // [N]
+  double slow_radius = 8, lookahead = 5, hold_gain = 2.0, hold_damping = 10.0;  // m, m, N/m, N s/m
+  struct Step {
+    double t = 0, heading = 0;         // [s], [rad]
+  };
+  std::vector<Step> heading_steps;
+  // Mission mode.
+  std::vector<WaypointSpec> waypoints;
+  double acceptance_radius = 3, leg_timeout = 300, max_range = 5000;  // [m], [s], [m] from the origin
+  bool return_home = true;
+  // Manoeuvre mode: an approach at cruise_surge holding the initial heading, then at `start` an open
+  // loop yaw command of `delta` (in "rudder degrees": delta / 35 deg of the largest yaw moment the
+  // thrusters give), switched at +-switch_heading for a zig-zag.
+  std::string manoeuvre = "step";      // step, zigzag, turn
+  double manoeuvre_start = 20, delta = 20 * 3.141592653589793 / 180, switch_heading = 20 * 3.141592653589793 / 180;
+};
+
 struct Scenario {
   std::string path;  // the file it was read from
   std::string name, description;
@@ -178,6 +276,7 @@ struct Scenario {
   SimulationSpec simulation;
   OutputSpec output;
   AnalysisSpec analysis;
+  AutopilotSpec autopilot;
   SourceMark dt_mark, log_rate_mark;
 };
 

@@ -23,6 +23,7 @@ struct StepForces {
   hydro::Wrench gravity;
   hydro::Wrench wave_inertia;  // M_A times the water's acceleration
   hydro::Wrench wind;
+  hydro::Wrench thrust;        // all thrusters, with their propellers' reaction torque
 };
 
 // Not copyable (owns its Bullet body); a State can be copied and resumed in another Simulator.
@@ -32,7 +33,8 @@ class Simulator {
 
   // At rest in the equilibrium floating position, offset by the scenario's initial heave, roll, pitch.
   State InitialState() const;
-  // One physics step of model().dt. A non-finite result or a capsize sets state.status and leaves the
+  // One physics step of model().dt: sensors, autopilot and thrusters first (DESIGN.md, step 4), then
+  // the hydrodynamics and Bullet. A non-finite result or a capsize sets state.status and leaves the
   // state as it was; a step never throws.
   StepForces Step(State& state);
   // nu_dot for a state, and the forces behind it.
@@ -41,6 +43,9 @@ class Simulator {
   const Model& model() const { return *model_; }
 
  private:
+  // Sensors sample, the autopilot updates when its period falls due, the thrusters respond.
+  void UpdateControl(State& state) const;
+
   std::shared_ptr<const Model> model_;
   BulletBody body_;
 };

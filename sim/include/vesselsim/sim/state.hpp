@@ -2,16 +2,29 @@
 // The whole mutable state of a run: a copyable value (DESIGN.md; MuJoCo's mjData). Model + State is
 // the simulation: copying a State and stepping both copies gives identical runs.
 #include <cstdint>
+#include <optional>
+#include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
+#include "vesselsim/controllers/autopilot.hpp"
 #include "vesselsim/hydro/geometry.hpp"
 
 namespace vesselsim::sim {
 
 enum class RunStatus { kOk, kDiverged, kCapsized, kSank };
 const char* ToString(RunStatus s);
+
+// The sensors' memory: their random stream, the GPS error's slow part, and the latest readings
+// (sensors.hpp).
+struct SensorState {
+  std::mt19937_64 rng;
+  Eigen::Vector2d gps_error = Eigen::Vector2d::Zero();  // [m] north, east
+  bool gps_error_started = false;
+  controllers::SensorReadings latest;
+};
 
 struct State {
   double t = 0;                        // [s]
@@ -20,6 +33,11 @@ struct State {
   Eigen::Quaterniond q_NB = Eigen::Quaterniond::Identity();
   hydro::Vec3 v_NB_N = hydro::Vec3::Zero();  // [m/s] CG velocity in NED
   hydro::Vec3 w_NB_N = hydro::Vec3::Zero();  // [rad/s] angular velocity in NED axes
+  std::vector<double> thrust;          // [N] per thruster of the model, after its lag
+  std::vector<double> pwm;             // [us] per thruster, as last commanded
+  SensorState sensors;
+  std::optional<controllers::Autopilot> autopilot;   // the firmware's memory
+  controllers::AutopilotOutput autopilot_output;     // its last update
   RunStatus status = RunStatus::kOk;
   std::string reason;                  // why the run ended early
 
