@@ -37,6 +37,7 @@ pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 add_subdirectory(hydro)
 add_subdirectory(controllers)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(VESSELSIM_BUILD_TESTS)

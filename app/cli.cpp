@@ -1,6 +1,8 @@
 #include "cli.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
@@ -8,7 +10,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "run_frames.hpp"
+#include "run_plots.hpp"
 #include "vesselsim/controllers/heading_pid.hpp"
+#include "vesselsim/render/camera.hpp"
+#include "vesselsim/render/image.hpp"
 #include "vesselsim/sim/atomic_file.hpp"
 #include "vesselsim/sim/csv_table.hpp"
 #include "vesselsim/sim/damping_calibration.hpp"
@@ -32,7 +38,57 @@ struct RunArgs {
   std::optional<double> duration, dt;
   std::optional<std::uint64_t> seed;
   bool quiet = false;
+  bool frames = false, no_plots = false;
+  std::optional<std::string> camera;
+  std::optional<int> width, height;
+  std::optional<double> fps;
 };
+
+constexpr int kRenderFailed = 4;  // the results are written; their pictures could not be made
+
+// Frame options from the scenario's render section with the command line's overrides, checked
+// before anything runs (bad input writes nothing).
+FrameOptions CheckedFrameOptions(const sim::RenderSpec& spec, const std::optional<std::string>& camera,
+                                 const std::optional<int>& width, const std::optional<int>& height,
+                                 const std::optional<double>& fps) {
+  FrameOptions o;
+  o.camera = camera.value_or(spec.camera);
+  o.width = width.value_or(spec.width);
+  o.height = height.value_or(spec.height);
+  o.fps = fps.value_or(spec.fps);
+  const auto& names = render::CameraPresets();
+  if (std::find(names.begin(), names.end(), o.camera) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    const sim::SourceMark at = camera ? sim::SourceMark{"command line", 0, 0, "--camera"} : spec.camera_mark;
+    throw InputError({{at, "a camera preset (" + list + ")", "'" + o.camera + "'", {}}});
+  }
+  if (o.width < 16 || o.width > 8192 || o.height < 16 || o.height > 8192) {
+    throw InputError({{{"command line", 0, 0, "--width/--height"}, "a frame size from 16x16 to 8192x8192 pixels",
+                       std::to_string(o.width) + "x" + std::to_string(o.height), {}}});
+  }
+  if (!(o.fps > 0 && o.fps <= 120)) {
+    throw InputError({{{"command line", 0, 0, "--fps"}, "a frame rate in (0, 120] per simulated second", std::to_string(o.fps), {}}});
+  }
+  return o;
+}
+
+// Frames and the video of a run folder; false (with the reason on err) where rendering failed.
+bool WriteFrames(const sim::Model& model, const sim::CsvTable& log, const std::string& dir, const std::string& frames_dir,
+                 const FrameOptions& o, bool video, bool quiet, std::ostream& out, std::ostream& err) {
+  try {
+    const int n = RenderFrames(model, log, frames_dir, o);
+    if (!quiet) out << "  wrote " << n << " frames (" << o.camera << ", " << o.width << "x" << o.height << ") to " << frames_dir << "\n";
+    if (video) {
+      std::ostringstream sink;
+      MakeVideo(frames_dir, (fs::path(dir) / "run").string(), o.fps, quiet ? sink : out);
+    }
+    return true;
+  } catch (const render::RenderError& e) {
+    err << "vesselsim: no frames: " << e.what() << " (the run's log and summary are written)\n";
+    return false;
+  }
+}
 struct DecayArgs {
   std::string csv, signal, time;
   int skip_cycles = 0;
@@ -75,6 +131,8 @@ void PrintHydrostatics(const sim::Model& m, std::ostream& out) {
 
 int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
   const sim::Scenario scenario = LoadWithOverrides(a);
+  const bool frames = a.frames || scenario.render.frames;
+  const FrameOptions frame_options = CheckedFrameOptions(scenario.render, a.camera, a.width, a.height, a.fps);
   const auto model = sim::Compile(scenario);
   const std::string dir = a.out_dir.empty() ? (fs::path("runs") / scenario.name).string() : a.out_dir;
   const sim::RunResult r = sim::Run(model);
@@ -100,11 +158,55 @@ int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
     }
     out << "  wrote " << log_path << "\n  wrote " << summary_path << "\n";
   }
+  bool pictures = true;
+  if (!a.no_plots) {
+    try {
+      const auto files = WriteRunPlots(*model, r, (fs::path(dir) / "plots").string());
+      if (!a.quiet) out << "  wrote " << files.size() << " plots to " << (fs::path(dir) / "plots").string() << "\n";
+    } catch (const render::RenderError& e) {
+      err << "vesselsim: no plots: " << e.what() << "\n";
+      pictures = false;
+    }
+  }
+  if (frames) {
+    pictures = WriteFrames(*model, r.log, dir, (fs::path(dir) / "frames").string(), frame_options, scenario.render.video,
+                           a.quiet, out, err) && pictures;
+  }
   if (r.final_state.status != sim::RunStatus::kOk) {
     err << "vesselsim: run ended early: " << r.final_state.reason << "\n";
     return kAbnormal;
   }
-  return kOk;
+  return pictures ? kOk : kRenderFailed;
+}
+
+struct RenderArgs {
+  std::string dir, out_dir;
+  std::optional<std::string> camera;
+  std::optional<int> width, height;
+  std::optional<double> fps;
+};
+
+// Renders a finished run again from its log: the scenario (named in summary.json) gives the vessel
+// and, with the run's seed, the same wave field; the physics is not rerun.
+int DoRender(const RenderArgs& a, std::ostream& out, std::ostream& err) {
+  const fs::path dir(a.dir);
+  const fs::path summary_path = dir / "summary.json", log_path = dir / "log.csv";
+  if (!fs::is_regular_file(summary_path) || !fs::is_regular_file(log_path)) {
+    throw InputError({{{a.dir, 0, 0, "DIR"}, "a run folder with summary.json and log.csv", "'" + a.dir + "' without them", {}}});
+  }
+  std::ifstream in(summary_path);
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  if (summary.is_discarded() || !summary.contains("scenario_path")) {
+    throw InputError({{{summary_path.string(), 0, 0, "scenario_path"}, "a summary.json written by vesselsim run", "another file", {}}});
+  }
+  sim::Scenario scenario = sim::LoadScenario(summary["scenario_path"].get<std::string>());
+  scenario.simulation.seed = summary.value("seed", scenario.simulation.seed);
+  if (summary.contains("dt_s")) scenario.simulation.dt = summary["dt_s"].get<double>();
+  const FrameOptions o = CheckedFrameOptions(scenario.render, a.camera, a.width, a.height, a.fps);
+  const auto model = sim::Compile(scenario);
+  const sim::CsvTable log = sim::ReadCsv(log_path.string());
+  const std::string frames_dir = a.out_dir.empty() ? (dir / ("frames_" + o.camera)).string() : a.out_dir;
+  return WriteFrames(*model, log, dir.string(), frames_dir, o, scenario.render.video, false, out, err) ? kOk : kRenderFailed;
 }
 
 int DoValidate(const std::string& path, std::ostream& out) {
@@ -290,6 +392,7 @@ struct AutopilotArgs {
   std::string num = "1.9103,5.799", den = "0.3037,0.7488,-1", design;
   std::optional<double> kp, ki, kd;
   bool json = false;
+  std::string plots_dir;
 };
 
 std::vector<double> ParseList(const std::string& text, const std::string& flag) {
@@ -363,10 +466,13 @@ int DoAutopilotAnalyze(const AutopilotArgs& a, std::ostream& out) {
   const controllers::Margins mg = controllers::StabilityMargins(open);
   j["gain_margin_db"] = mg.gain_margin_db ? nlohmann::json(*mg.gain_margin_db) : nlohmann::json(nullptr);
   j["phase_margin_deg"] = mg.phase_margin_deg ? nlohmann::json(*mg.phase_margin_deg) : nlohmann::json(nullptr);
+  std::vector<std::string> plot_files;
+  if (!a.plots_dir.empty()) plot_files = WriteAutopilotPlots(plant, gains, a.plots_dir);
   if (a.json) {
     out << j.dump(2) << "\n";
     return kOk;
   }
+  for (const auto& f : plot_files) out << "wrote " << f << "\n";
   out << "heading loop: plant r/delta = [" << a.num << "] / [" << a.den << "], psi = r / s, PID on the heading error\n"
       << "  gains" << (design ? " (designed)" : "") << ": Kp " << gains.kp << ", Ki " << gains.ki << ", Kd " << gains.kd << "\n"
       << "  plant poles:";
@@ -439,6 +545,21 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   run_cmd->add_option("--dt", run.dt, "override simulation.dt_s [s]");
   run_cmd->add_option("--seed", run.seed, "override simulation.seed");
   run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing on success");
+  run_cmd->add_flag("--frames", run.frames, "render PNG frames into DIR/frames (and DIR/run.mp4 with ffmpeg)");
+  run_cmd->add_option("--camera", run.camera, "camera preset: chase, side, bow, stern, top");
+  run_cmd->add_option("--width", run.width, "frame width [px]");
+  run_cmd->add_option("--height", run.height, "frame height [px]");
+  run_cmd->add_option("--fps", run.fps, "frames per simulated second");
+  run_cmd->add_flag("--no-plots", run.no_plots, "skip DIR/plots");
+
+  RenderArgs rend;
+  auto* render_cmd = app.add_subcommand("render", "render a finished run again from its log, without rerunning the physics");
+  render_cmd->add_option("dir", rend.dir, "run folder (with summary.json and log.csv)")->required();
+  render_cmd->add_option("--camera", rend.camera, "camera preset: chase, side, bow, stern, top");
+  render_cmd->add_option("--width", rend.width, "frame width [px]");
+  render_cmd->add_option("--height", rend.height, "frame height [px]");
+  render_cmd->add_option("--fps", rend.fps, "frames per simulated second");
+  render_cmd->add_option("-o,--output", rend.out_dir, "frames folder (default DIR/frames_<camera>)");
 
   std::string validate_path;
   auto* validate_cmd = app.add_subcommand("validate", "check a scenario without running it");
@@ -492,6 +613,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   analyze_cmd->add_option("--kd", ap.kd, "derivative gain");
   analyze_cmd->add_option("--design", ap.design, "wn,zeta: design the gains by pole placement instead");
   analyze_cmd->add_flag("--json", ap.json, "print JSON");
+  analyze_cmd->add_option("--plots", ap.plots_dir, "write root_locus.png, step.png and bode.png into this folder");
 
   ManoeuvreArgs man;
   auto* man_cmd = app.add_subcommand("manoeuvre", "zig-zag, turning circle or yaw step on the 6-DOF boat, with Nomoto identification");
@@ -517,6 +639,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   }
   try {
     if (run_cmd->parsed()) return DoRun(run, out, err);
+    if (render_cmd->parsed()) return DoRender(rend, out, err);
     if (validate_cmd->parsed()) return DoValidate(validate_path, out);
     if (statics_cmd->parsed()) return DoHydrostatics(statics_path, statics_json, out);
     if (decay_cmd->parsed()) return DoDecay(decay, out);

@@ -54,6 +54,7 @@ VesselGeometry BuildSwath(const SwathHull& s, const VesselSpec& v) {
   }
   const Vec3 deck_size(s.deck_length, s.deck_width, s.deck_thickness);
   const Vec3 deck_centre(0, 0, z_strut_top - s.deck_thickness / 2);
+  g.deck_first_triangle = g.hull_V.triangles.size();
   g.hull_V.Append(hydro::MakeBox(deck_centre, deck_size, 2));
   parts.push_back(hydro::SolidBox(v.deck_density * deck_size.prod(), deck_centre, deck_size));
   g.mass_V = hydro::Combine(parts);
@@ -258,6 +259,7 @@ VesselGeometry BuildVesselGeometry(const VesselSpec& v) {
     }
     const Vec3 deck_size(cat->deck_length, cat->deck_width, cat->deck_thickness);
     const Vec3 deck_centre(0, 0, -demi.depth - cat->deck_thickness / 2);
+    g.deck_first_triangle = g.hull_V.triangles.size();
     g.hull_V.Append(hydro::MakeBox(deck_centre, deck_size, 2));
     g.mass_V = hydro::SolidBox(v.deck_density * deck_size.prod(), deck_centre, deck_size);
   }

@@ -1,6 +1,7 @@
 #include "vesselsim/sim/run.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <numbers>
 
@@ -214,6 +215,7 @@ RunResult Run(const std::shared_ptr<const Model>& model) {
 
   nlohmann::json& j = r.summary;
   j["scenario"] = m.scenario.name;
+  j["scenario_path"] = m.scenario.path.empty() ? std::string() : std::filesystem::absolute(m.scenario.path).string();
   j["status"] = s.status == RunStatus::kOk ? "ok" : ToString(s.status);
   if (!s.reason.empty()) j["reason"] = s.reason;
   j["sim_time_s"] = s.t;

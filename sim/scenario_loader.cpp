@@ -610,6 +610,16 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
     a->Finish();
   }
   if (auto a = top.Map("autopilot")) s.autopilot = ReadAutopilot(*a, s.vessel, s.environment.origin);
+  if (auto r = top.Map("render")) {
+    s.render.frames = r->Choice("frames", {"true", "false"}, "true") == "true";
+    s.render.camera_mark = r->MarkOf("camera");
+    s.render.camera = r->Text("camera", s.render.camera);
+    s.render.width = r->Integer("width_px", 16, 8192, s.render.width);
+    s.render.height = r->Integer("height_px", 16, 8192, s.render.height);
+    s.render.fps = r->Number("fps", {0, 120, true, false}, s.render.fps);
+    s.render.video = r->Choice("video", {"true", "false"}, "true") == "true";
+    r->Finish();
+  }
   top.Finish();
   diag.ThrowIfAny();
   return s;

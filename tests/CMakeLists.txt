@@ -51,3 +51,8 @@ vesselsim_test_suite(vesselsim_controllers_tests unit
   controllers/guidance_test.cpp
   controllers/nomoto_identification_test.cpp)
 target_link_libraries(vesselsim_controllers_tests PRIVATE vesselsim_controllers)
+
+vesselsim_test_suite(vesselsim_render_tests render
+  render/renderer_test.cpp)
+target_include_directories(vesselsim_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR}/sim)
+target_link_libraries(vesselsim_render_tests PRIVATE vesselsim_cli)

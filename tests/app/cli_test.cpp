@@ -1,6 +1,7 @@
 // The command line as a user meets it: exit codes, files written or not, JSON keys of the contract.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -220,6 +221,57 @@ TEST(Cli, MissionRunAddsTheMissionToTheSummary) {
   const auto& w = j["mission"]["waypoints"].at(0);
   for (const char* key : {"reached", "time_s", "closest_approach_m"}) EXPECT_TRUE(w.contains(key)) << key;
   EXPECT_TRUE(w["reached"].get<bool>());
+}
+
+TEST(Cli, FramesPlotsAndRenderAgainFromTheLog) {
+  const fs::path dir = TempDir("frames");
+  const std::string scenario = testing::SourcePath("scenarios/swath_roll_decay.yaml");
+  const Result r = Cli({"run", scenario, "-o", dir.string(), "-q", "--duration", "8", "--frames", "--fps", "1", "--width",
+                        "320", "--height", "240", "--camera", "bow"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "frames" / "000000.png"));
+  EXPECT_TRUE(fs::exists(dir / "frames" / "000008.png"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "motions.png"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "decay.png"));
+  const Result again = Cli({"render", dir.string(), "--camera", "top", "--width", "160", "--height", "120", "--fps", "1",
+                            "-o", (dir / "top").string()});
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_TRUE(fs::exists(dir / "top" / "000002.png"));
+}
+
+TEST(Cli, BadRenderRequestsExitWith2AndWriteNothing) {
+  const std::string scenario = testing::SourcePath("scenarios/swath_roll_decay.yaml");
+  for (const std::vector<std::string>& flags : {std::vector<std::string>{"--camera", "drone"},
+                                                 std::vector<std::string>{"--width", "0"},
+                                                 std::vector<std::string>{"--height", "100000"}}) {
+    const fs::path dir = TempDir("bad_render");
+    fs::remove_all(dir);
+    std::vector<std::string> args = {"run", scenario, "-o", dir.string(), "--frames"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const Result r = Cli(args);
+    EXPECT_EQ(r.code, 2) << flags[0];
+    EXPECT_FALSE(fs::exists(dir)) << flags[0];
+  }
+  EXPECT_EQ(Cli({"render", TempDir("not_a_run").string()}).code, 2);
+}
+
+TEST(Cli, WithoutOSMesaTheResultsAreStillWritten) {
+  const fs::path dir = TempDir("no_osmesa");
+  setenv("VESSELSIM_OSMESA_DISABLE", "1", 1);
+  const Result r = Cli({"run", testing::SourcePath("scenarios/swath_roll_decay.yaml"), "-o", dir.string(), "-q",
+                        "--duration", "2", "--frames", "--no-plots"});
+  unsetenv("VESSELSIM_OSMESA_DISABLE");
+  EXPECT_EQ(r.code, 4);
+  EXPECT_NE(r.err.find("OSMesa"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "log.csv"));
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+}
+
+TEST(Cli, AutopilotAnalyzeDrawsItsPlots) {
+  const fs::path dir = TempDir("analyze_plots");
+  const Result r = Cli({"autopilot", "analyze", "--design", "2,0.8", "--plots", dir.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"root_locus.png", "step.png", "bode.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
 }
 
 }  // namespace

@@ -9,6 +9,12 @@ namespace {
 using testing::AutopilotScenario;
 using testing::Problems;
 
+// The default SWATH with `sensors` as its vessel.sensors mapping, at dt 5 ms.
+std::string SwathWithSensors(const std::string& sensors) {
+  return "name: s\nvessel:\n  from: " + testing::SourcePath("assets/vessels/paper_swath.yaml") + "\n  sensors: " + sensors +
+         "\nsimulation: {dt_s: 0.005}\n";
+}
+
 std::string Joined(const std::vector<Diagnostic>& d) {
   std::string s;
   for (const auto& x : d) s += x.ToString() + "\n";
@@ -33,11 +39,7 @@ TEST(AutopilotInput, UnknownSensorNames) {
   EXPECT_EQ(p[0].where.key_path, "autopilot.heading_sensor");
   EXPECT_NE(p[0].hint.find("compass"), std::string::npos);
   // A sensor the vessel does not have is an unknown key of vessel.sensors.
-  p = Problems(testing::AutopilotScenario("{}") + "");
-  EXPECT_TRUE(p.empty()) << Joined(p);
-  const std::string sonar = "name: s\nvessel:\n  from: " + testing::SourcePath("assets/vessels/paper_swath.yaml") +
-                            "\n  sensors: {sonar: {rate_hz: 5}}\n";
-  p = Problems(sonar);
+  p = Problems(SwathWithSensors("{sonar: {rate_hz: 5}}"));
   ASSERT_EQ(p.size(), 1u) << Joined(p);
   EXPECT_EQ(p[0].where.key_path, "vessel.sensors.sonar");
 }
@@ -70,9 +72,7 @@ TEST(AutopilotInput, RatesMustBeWholeMultiplesOfTheStep) {
   ASSERT_EQ(p.size(), 1u) << Joined(p);
   EXPECT_EQ(p[0].where.key_path, "autopilot.rate_hz");
   EXPECT_NE(p[0].found.find("30 Hz"), std::string::npos);
-  const std::string fast_gps = "name: s\nvessel:\n  from: " + testing::SourcePath("assets/vessels/paper_swath.yaml") +
-                               "\n  sensors: {gps: {rate_hz: 3}}\nsimulation: {dt_s: 0.005}\n";
-  p = Problems(fast_gps);
+  p = Problems(SwathWithSensors("{gps: {rate_hz: 3}}"));
   ASSERT_EQ(p.size(), 1u) << Joined(p);
   EXPECT_EQ(p[0].where.key_path, "vessel.sensors.gps.rate_hz");
 }

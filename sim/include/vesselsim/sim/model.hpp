@@ -93,6 +93,7 @@ struct VesselGeometry {
   hydro::TriangleMesh hull_V;
   hydro::MassProperties mass_V;
   std::vector<hydro::SlenderCylinder> cylinders_V;  // pontoons and struts, for strip theory
+  std::size_t deck_first_triangle = static_cast<std::size_t>(-1);  // hull_V's deck triangles start here (renderer)
 };
 VesselGeometry BuildVesselGeometry(const VesselSpec& vessel);
 

@@ -267,6 +267,16 @@ struct AutopilotSpec {
   double manoeuvre_start = 20, delta = 20 * 3.141592653589793 / 180, switch_heading = 20 * 3.141592653589793 / 180;
 };
 
+// Frames of the run (render/, drawn by the command line after the run).
+struct RenderSpec {
+  bool frames = false;              // write DIR/frames/000000.png ... after the run
+  std::string camera = "chase";     // a camera preset: chase, side, bow, stern, top
+  SourceMark camera_mark;
+  int width = 1280, height = 720;   // [px]
+  double fps = 10;                  // [frames per simulated second]
+  bool video = true;                // run.mp4 and run.gif when ffmpeg is installed
+};
+
 struct Scenario {
   std::string path;  // the file it was read from
   std::string name, description;
@@ -277,6 +287,7 @@ struct Scenario {
   OutputSpec output;
   AnalysisSpec analysis;
   AutopilotSpec autopilot;
+  RenderSpec render;
   SourceMark dt_mark, log_rate_mark;
 };
 
