@@ -33,29 +33,40 @@ using sim::InputError;
 
 constexpr int kOk = 0, kInternal = 1, kBadInput = 2, kAbnormal = 3;
 
+// Frame flags shared by `run` and `render`; unset ones fall back to the scenario's render section.
+struct FrameFlags {
+  std::optional<std::string> camera;
+  std::optional<int> width, height;
+  std::optional<double> fps;
+};
+
+void AddFrameFlags(CLI::App* cmd, FrameFlags& f) {
+  cmd->add_option("--camera", f.camera, "camera preset: chase, side, bow, stern, top");
+  cmd->add_option("--width", f.width, "frame width [px]");
+  cmd->add_option("--height", f.height, "frame height [px]");
+  cmd->add_option("--fps", f.fps, "frames per simulated second");
+}
+
 struct RunArgs {
   std::string scenario, out_dir;
   std::optional<double> duration, dt;
   std::optional<std::uint64_t> seed;
   bool quiet = false;
   bool frames = false, no_plots = false;
-  std::optional<std::string> camera;
-  std::optional<int> width, height;
-  std::optional<double> fps;
+  FrameFlags frame;
 };
 
 constexpr int kRenderFailed = 4;  // the results are written; their pictures could not be made
 
 // Frame options from the scenario's render section with the command line's overrides, checked
 // before anything runs (bad input writes nothing).
-FrameOptions CheckedFrameOptions(const sim::RenderSpec& spec, const std::optional<std::string>& camera,
-                                 const std::optional<int>& width, const std::optional<int>& height,
-                                 const std::optional<double>& fps) {
+FrameOptions CheckedFrameOptions(const sim::RenderSpec& spec, const FrameFlags& flags) {
   FrameOptions o;
+  const auto& camera = flags.camera;
   o.camera = camera.value_or(spec.camera);
-  o.width = width.value_or(spec.width);
-  o.height = height.value_or(spec.height);
-  o.fps = fps.value_or(spec.fps);
+  o.width = flags.width.value_or(spec.width);
+  o.height = flags.height.value_or(spec.height);
+  o.fps = flags.fps.value_or(spec.fps);
   const auto& names = render::CameraPresets();
   if (std::find(names.begin(), names.end(), o.camera) == names.end()) {
     std::string list;
@@ -132,7 +143,7 @@ void PrintHydrostatics(const sim::Model& m, std::ostream& out) {
 int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
   const sim::Scenario scenario = LoadWithOverrides(a);
   const bool frames = a.frames || scenario.render.frames;
-  const FrameOptions frame_options = CheckedFrameOptions(scenario.render, a.camera, a.width, a.height, a.fps);
+  const FrameOptions frame_options = CheckedFrameOptions(scenario.render, a.frame);
   const auto model = sim::Compile(scenario);
   const std::string dir = a.out_dir.empty() ? (fs::path("runs") / scenario.name).string() : a.out_dir;
   const sim::RunResult r = sim::Run(model);
@@ -181,9 +192,7 @@ int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
 
 struct RenderArgs {
   std::string dir, out_dir;
-  std::optional<std::string> camera;
-  std::optional<int> width, height;
-  std::optional<double> fps;
+  FrameFlags frame;
 };
 
 // Renders a finished run again from its log: the scenario (named in summary.json) gives the vessel
@@ -202,7 +211,7 @@ int DoRender(const RenderArgs& a, std::ostream& out, std::ostream& err) {
   sim::Scenario scenario = sim::LoadScenario(summary["scenario_path"].get<std::string>());
   scenario.simulation.seed = summary.value("seed", scenario.simulation.seed);
   if (summary.contains("dt_s")) scenario.simulation.dt = summary["dt_s"].get<double>();
-  const FrameOptions o = CheckedFrameOptions(scenario.render, a.camera, a.width, a.height, a.fps);
+  const FrameOptions o = CheckedFrameOptions(scenario.render, a.frame);
   const auto model = sim::Compile(scenario);
   const sim::CsvTable log = sim::ReadCsv(log_path.string());
   const std::string frames_dir = a.out_dir.empty() ? (dir / ("frames_" + o.camera)).string() : a.out_dir;
@@ -210,7 +219,9 @@ int DoRender(const RenderArgs& a, std::ostream& out, std::ostream& err) {
 }
 
 int DoValidate(const std::string& path, std::ostream& out) {
-  const auto model = sim::Compile(sim::LoadScenario(path));
+  const sim::Scenario scenario = sim::LoadScenario(path);
+  CheckedFrameOptions(scenario.render, {});  // the render section's camera and sizes
+  const auto model = sim::Compile(scenario);
   out << path << ": valid (" << model->scenario.name << ", " << model->hull_B.TriangleCount() << " hull triangles)\n";
   PrintHydrostatics(*model, out);
   if (model->hydrostatics.gm_transverse_m <= 0 || model->hydrostatics.gm_longitudinal_m <= 0) {
@@ -546,19 +557,13 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   run_cmd->add_option("--seed", run.seed, "override simulation.seed");
   run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing on success");
   run_cmd->add_flag("--frames", run.frames, "render PNG frames into DIR/frames (and DIR/run.mp4 with ffmpeg)");
-  run_cmd->add_option("--camera", run.camera, "camera preset: chase, side, bow, stern, top");
-  run_cmd->add_option("--width", run.width, "frame width [px]");
-  run_cmd->add_option("--height", run.height, "frame height [px]");
-  run_cmd->add_option("--fps", run.fps, "frames per simulated second");
+  AddFrameFlags(run_cmd, run.frame);
   run_cmd->add_flag("--no-plots", run.no_plots, "skip DIR/plots");
 
   RenderArgs rend;
   auto* render_cmd = app.add_subcommand("render", "render a finished run again from its log, without rerunning the physics");
   render_cmd->add_option("dir", rend.dir, "run folder (with summary.json and log.csv)")->required();
-  render_cmd->add_option("--camera", rend.camera, "camera preset: chase, side, bow, stern, top");
-  render_cmd->add_option("--width", rend.width, "frame width [px]");
-  render_cmd->add_option("--height", rend.height, "frame height [px]");
-  render_cmd->add_option("--fps", rend.fps, "frames per simulated second");
+  AddFrameFlags(render_cmd, rend.frame);
   render_cmd->add_option("-o,--output", rend.out_dir, "frames folder (default DIR/frames_<camera>)");
 
   std::string validate_path;

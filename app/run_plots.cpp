@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
 #include "vesselsim/controllers/transfer_function.hpp"
@@ -24,6 +25,25 @@ Series Column(const sim::CsvTable& log, const std::string& name, const std::stri
   s.color = PlotColor(color);
   s.style = style;
   return s;
+}
+
+// A heading column as a compass shows it, [0, 360), broken (NaN) where it wraps so that no line
+// crosses the plot from 359 to 0 deg.
+Series Heading(const sim::CsvTable& log, const std::string& name, const std::string& label, int color,
+               Series::Style style = Series::Style::kLine) {
+  Series s = Column(log, name, label, color, style);
+  Series out(label, {}, {}, style, s.color);
+  for (std::size_t i = 0; i < s.y.size(); ++i) {
+    double h = std::fmod(s.y[i], 360.0);
+    if (h < 0) h += 360;
+    if (i > 0 && std::abs(h - out.y.back()) > 180) {
+      out.x.push_back(s.x[i]);
+      out.y.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+    out.x.push_back(s.x[i]);
+    out.y.push_back(h);
+  }
+  return out;
 }
 
 std::string Write(const std::string& dir, const std::string& name, const std::vector<Panel>& panels, int height = 700) {
@@ -89,9 +109,9 @@ std::vector<std::string> WriteRunPlots(const sim::Model& m, const sim::RunResult
   if (m.autopilot) {
     files.push_back(Write(dir, "heading.png",
                           {{"heading and its set point", "t [s]", "heading [deg]",
-                            {Column(log, "heading_ref_deg", "set point", 1, Series::Style::kDashed),
-                             Column(log, "heading_meas_deg", "compass (what the autopilot sees)", 2, Series::Style::kLine),
-                             Column(log, "yaw_deg", "true yaw", 0)}},
+                            {Heading(log, "heading_meas_deg", "compass (what the autopilot sees)", 2),
+                             Heading(log, "yaw_deg", "true heading", 0),
+                             Heading(log, "heading_ref_deg", "set point", 1, Series::Style::kDashed)}},
                            {"commands", "t [s]", "force [N], moment [N m]",
                             {Column(log, "yaw_cmd_Nm", "yaw moment", 0), Column(log, "surge_cmd_N", "surge force", 1)}}}));
     Panel thrust("thrusters", "t [s]", "thrust [N]"), pwm("motor-driver commands", "t [s]", "PWM [us]");

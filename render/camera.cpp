@@ -29,7 +29,7 @@ std::optional<Camera> PresetCamera(const std::string& name, const hydro::Pose& p
   } else if (name == "stern") {
     cam.eye_N = cam.target_N - 2.8 * L * ahead + 0.25 * L * up;
   } else if (name == "top") {
-    cam.eye_N = cam.target_N + 12.0 * L * up;
+    cam.eye_N = cam.target_N + 7.0 * L * up;
     cam.up_N = Eigen::Vector3d(1, 0, 0);  // north at the top of the picture
   } else {
     return std::nullopt;

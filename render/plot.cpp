@@ -44,7 +44,7 @@ Bounds BoundsOf(const Panel& p) {
 }
 
 void DrawPanel(const Panel& p, int index, int count) {
-  const double top = 0.93 - index * (0.85 / count), bottom = top - 0.85 / count + 0.09;
+  const double top = 0.93 - index * (0.85 / count), bottom = top - 0.85 / count + (count > 1 ? 0.13 : 0.09);
   const Bounds b = BoundsOf(p);
   plcol0(15);
   plvpor(0.09, 0.97, bottom, top);
@@ -62,23 +62,29 @@ void DrawPanel(const Panel& p, int index, int count) {
     const PLINT color = static_cast<PLINT>(k + 1);
     plscol0(color, s.color[0], s.color[1], s.color[2]);
     plcol0(color);
-    std::vector<PLFLT> x, y;
+    // A non-finite value breaks a line into pieces (a heading wrapping from 359 to 0 deg).
+    std::vector<std::vector<PLFLT>> xs(1), ys(1);
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      x.push_back(p.log_x ? std::log10(std::max(s.x[i], 1e-300)) : s.x[i]);
-      y.push_back(p.log_y ? std::log10(std::max(s.y[i], 1e-300)) : s.y[i]);
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        if (!xs.back().empty()) xs.emplace_back(), ys.emplace_back();
+        continue;
+      }
+      xs.back().push_back(p.log_x ? std::log10(std::max(s.x[i], 1e-300)) : s.x[i]);
+      ys.back().push_back(p.log_y ? std::log10(std::max(s.y[i], 1e-300)) : s.y[i]);
     }
-    const PLINT n = static_cast<PLINT>(x.size());
-    if (s.style == Series::Style::kPoints) {
-      plschr(0, 0.45);
-      plstring(n, x.data(), y.data(), "●");
-      plschr(0, 0.8);
-    } else {
-      pllsty(s.style == Series::Style::kDashed ? 2 : 1);
-      plwidth(2.0);
-      plline(n, x.data(), y.data());
-      pllsty(1);
-      plwidth(1.0);
+    for (std::size_t piece = 0; piece < xs.size(); ++piece) {
+      const PLINT n = static_cast<PLINT>(xs[piece].size());
+      if (s.style == Series::Style::kPoints) {
+        plschr(0, 0.45);
+        plstring(n, xs[piece].data(), ys[piece].data(), "●");
+        plschr(0, 0.8);
+      } else {
+        pllsty(s.style == Series::Style::kDashed ? 2 : 1);
+        plwidth(2.0);
+        plline(n, xs[piece].data(), ys[piece].data());
+        pllsty(1);
+        plwidth(1.0);
+      }
     }
     if (s.label.empty()) continue;  // drawn, but not in the legend
     opts.push_back(s.style == Series::Style::kPoints ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE);

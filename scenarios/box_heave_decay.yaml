@@ -13,3 +13,9 @@ initial:
   heave_m: 0.02
 simulation: {dt_s: 0.002, duration_s: 20, seed: 1}
 outputs: {log_rate_hz: 100}
+render:              # `vesselsim run scenarios/box_heave_decay.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: side
+  width_px: 1280
+  height_px: 720
+  fps: 10

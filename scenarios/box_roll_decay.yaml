@@ -13,3 +13,9 @@ initial:
   roll_deg: 2
 simulation: {dt_s: 0.002, duration_s: 20, seed: 1}
 outputs: {log_rate_hz: 100}
+render:              # `vesselsim run scenarios/box_roll_decay.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: bow
+  width_px: 1280
+  height_px: 720
+  fps: 10

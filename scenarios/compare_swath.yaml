@@ -26,3 +26,9 @@ simulation:
   seed: 7
 outputs:
   log_rate_hz: 20
+render:              # `vesselsim run scenarios/compare_swath.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: chase
+  width_px: 1280
+  height_px: 720
+  fps: 10

@@ -18,3 +18,9 @@ autopilot:
   heading: {wn_rad_s: 2.0, zeta: 1.0, derivative_filter_s: 0.05}
   cruise_surge_N: 20
   heading_steps: [{t_s: 10, heading_deg: 30}]
+render:              # `vesselsim run scenarios/swath_heading_step_wind_waves.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: chase
+  width_px: 1280
+  height_px: 720
+  fps: 10

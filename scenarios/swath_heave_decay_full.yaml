@@ -18,3 +18,9 @@ outputs:
   log_rate_hz: 100
 analysis:
   decay: heave
+render:              # `vesselsim run scenarios/swath_heave_decay_full.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: side
+  width_px: 1280
+  height_px: 720
+  fps: 10

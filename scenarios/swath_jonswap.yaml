@@ -25,3 +25,9 @@ simulation:
   seed: 7
 outputs:
   log_rate_hz: 20
+render:              # `vesselsim run scenarios/swath_jonswap.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: chase
+  width_px: 1280
+  height_px: 720
+  fps: 10

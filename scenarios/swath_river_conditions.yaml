@@ -28,3 +28,9 @@ simulation:
   seed: 3
 outputs:
   log_rate_hz: 20
+render:              # `vesselsim run scenarios/swath_river_conditions.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: chase
+  width_px: 1280
+  height_px: 720
+  fps: 10

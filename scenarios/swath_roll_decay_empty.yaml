@@ -18,3 +18,9 @@ outputs:
   log_rate_hz: 100
 analysis:
   decay: roll
+render:              # `vesselsim run scenarios/swath_roll_decay_empty.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: bow
+  width_px: 1280
+  height_px: 720
+  fps: 10

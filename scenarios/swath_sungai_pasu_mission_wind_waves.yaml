@@ -30,3 +30,9 @@ autopilot:
       - {name: pasu_1, latitude_deg: 3.25150, longitude_deg: 101.73640, hold_s: 30}
       - {name: pasu_2, latitude_deg: 3.25170, longitude_deg: 101.73660, hold_s: 30}
       - {name: pasu_3, latitude_deg: 3.25185, longitude_deg: 101.73690, hold_s: 30}
+render:              # `vesselsim run scenarios/swath_sungai_pasu_mission_wind_waves.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: top
+  width_px: 1280
+  height_px: 720
+  fps: 2

@@ -15,3 +15,9 @@ autopilot:
   mode: manoeuvre
   cruise_surge_N: 20
   manoeuvre: {type: turn, start_s: 20, delta_deg: 35}
+render:              # `vesselsim run scenarios/swath_turning_circle.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: top
+  width_px: 1280
+  height_px: 720
+  fps: 5

@@ -15,3 +15,9 @@ autopilot:
   mode: manoeuvre
   cruise_surge_N: 20
   manoeuvre: {type: zigzag, start_s: 20, delta_deg: 20, switch_heading_deg: 20}
+render:              # `vesselsim run scenarios/swath_zigzag.yaml --frames` draws it; `vesselsim render DIR --camera ...` again
+  frames: false
+  camera: top
+  width_px: 1280
+  height_px: 720
+  fps: 5
