@@ -12,6 +12,8 @@ add_library(vesselsim_hydro
   added_mass.cpp
   hull_drag.cpp
   wind.cpp
-  thruster.cpp)
+  thruster.cpp
+  water_quality_index.cpp
+  water_quality.cpp)
 target_include_directories(vesselsim_hydro PUBLIC include)
 target_link_libraries(vesselsim_hydro PUBLIC Eigen3::Eigen PRIVATE vesselsim_warnings)

@@ -18,7 +18,8 @@ vesselsim_test_suite(vesselsim_hydro_tests unit
   hydro/added_mass_test.cpp
   hydro/linear_waves_test.cpp
   hydro/hull_drag_test.cpp
-  hydro/thruster_test.cpp)
+  hydro/thruster_test.cpp
+  hydro/water_quality_test.cpp)
 target_link_libraries(vesselsim_hydro_tests PRIVATE vesselsim_hydro)
 
 vesselsim_test_suite(vesselsim_sim_tests unit
