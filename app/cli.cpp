@@ -12,6 +12,7 @@
 
 #include "run_frames.hpp"
 #include "run_plots.hpp"
+#include "wqi_command.hpp"
 #include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/render/camera.hpp"
 #include "vesselsim/render/image.hpp"
@@ -152,6 +153,11 @@ int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
   const std::string summary_path = (fs::path(dir) / "summary.json").string();
   sim::WriteFileAtomically(log_path, r.log.ToText());
   sim::WriteFileAtomically(summary_path, r.summary.dump(2) + "\n");
+  for (const auto& [name, text] : {std::pair<std::string, const std::string*>{"samples.csv", &r.samples_csv},
+                                   {"shore.csv", &r.shore_csv}, {"nmea.txt", &r.nmea},
+                                   {"depth_map.csv", &r.depth_map_csv}}) {
+    if (!text->empty()) sim::WriteFileAtomically((fs::path(dir) / name).string(), *text);
+  }
   if (!a.quiet) {
     out << "vesselsim run: " << scenario.name << " (" << scenario.vessel.name << ", "
         << model->hull_B.TriangleCount() << " hull triangles, dt " << model->dt << " s)\n";
@@ -630,6 +636,18 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   man_cmd->add_option("-o,--output", man.out_dir, "output folder (default runs/<scenario name>_<type>)");
   man_cmd->add_flag("--json", man.json, "print JSON");
 
+  WqiArgs wqi;
+  auto* wqi_cmd = app.add_subcommand("wqi", "Malaysian DOE Water Quality Index and INWQS classes of given values or of a run's samples");
+  wqi_cmd->add_option("--do", wqi.do_pct_sat, "dissolved oxygen [% saturation]");
+  wqi_cmd->add_option("--bod", wqi.bod, "biochemical oxygen demand [mg/L]");
+  wqi_cmd->add_option("--cod", wqi.cod, "chemical oxygen demand [mg/L]");
+  wqi_cmd->add_option("--an", wqi.an, "ammoniacal nitrogen [mg/L]");
+  wqi_cmd->add_option("--ss", wqi.ss, "suspended solids [mg/L]");
+  wqi_cmd->add_option("--ph", wqi.ph, "pH");
+  wqi_cmd->add_option("--do-mg-l", wqi.do_mg_l, "dissolved oxygen [mg/L] for the INWQS class (default: from % saturation at 25 C)");
+  wqi_cmd->add_option("--samples", wqi.samples, "a run's samples.csv: classify every sample");
+  wqi_cmd->add_flag("--json", wqi.json, "print JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -652,6 +670,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     if (cal_cmd->parsed()) return DoCalibrate(cal, out);
     if (analyze_cmd->parsed()) return DoAutopilotAnalyze(ap, out);
     if (man_cmd->parsed()) return DoManoeuvre(man, out);
+    if (wqi_cmd->parsed()) return DoWqi(wqi, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return kBadInput;

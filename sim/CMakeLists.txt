@@ -9,6 +9,11 @@ add_library(vesselsim_sim
   sensors.cpp
   autopilot_report.cpp
   manoeuvre.cpp
+  probe_compiler.cpp
+  probes.cpp
+  radio_link.cpp
+  nmea.cpp
+  sampling_mission.cpp
   bullet_body.cpp
   simulator.cpp
   csv_table.cpp

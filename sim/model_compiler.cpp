@@ -9,6 +9,7 @@
 #include "vesselsim/hydro/hull_shapes.hpp"
 #include "vesselsim/sim/mesh_file.hpp"
 #include "vesselsim/sim/model.hpp"
+#include "probe_compiler.hpp"
 #include "propulsion_compiler.hpp"
 
 namespace vesselsim::sim {
@@ -337,6 +338,11 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
                        "a vessel of " + Fmt(mv.mass) + " kg, which sinks", {}}});
   }
   m.hydrostatics = hydro::AnalyseHydrostatics(m.hull_B, m.equilibrium, m.rho, m.g);
+  {
+    std::vector<Diagnostic> probe_problems;
+    CompileProbes(m, probe_problems);
+    if (!probe_problems.empty()) throw InputError(probe_problems);
+  }
 
   m.rigid_body_mass.topLeftCorner<3, 3>() = mv.mass * Mat3::Identity();
   m.rigid_body_mass.bottomRightCorner<3, 3>() = mv.inertia_cg;

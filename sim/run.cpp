@@ -7,6 +7,7 @@
 
 #include "vesselsim/sim/autopilot_report.hpp"
 #include "vesselsim/sim/response_analysis.hpp"
+#include "vesselsim/sim/sampling_mission.hpp"
 #include "vesselsim/sim/simulator.hpp"
 
 namespace vesselsim::sim {
@@ -195,9 +196,12 @@ RunResult Run(const std::shared_ptr<const Model>& model) {
   ResponseRecord record;
   const bool mission = m.autopilot && m.autopilot->mode == controllers::AutopilotMode::kMission;
   MissionTracker tracker(m);
+  const bool sampling = m.scenario.environment.water_quality.enabled || m.scenario.radio.enabled || m.scenario.nmea.enabled;
+  SamplingMission samples(m);
   while (s.step < m.steps && s.status == RunStatus::kOk) {
     forces = sim.Step(s);
     if (mission) tracker.Add(s);
+    if (sampling) samples.Step(s);
     if (s.status != RunStatus::kOk || s.step % m.log_every != 0) continue;
     r.log.rows.push_back(FullLogRow(m, s, forces));
     if (waves && s.t >= transient) record.Add(m, s, sim.Acceleration(s));
@@ -251,6 +255,18 @@ RunResult Run(const std::shared_ptr<const Model>& model) {
   if (!r.decay_error.empty()) j["decay_error"] = r.decay_error;
   if (m.autopilot) j["autopilot"] = AutopilotJson(m, r.log);
   if (mission) j["mission"] = tracker.Json(s);
+  if (sampling) {
+    j["water_quality"] = samples.Json();
+    if (m.scenario.radio.enabled || !samples.samples().empty()) {
+      r.samples_csv = samples.SamplesCsv();
+      r.shore_csv = samples.ShoreCsv();
+    }
+    r.nmea = samples.nmea();
+    if (s.step > 0) {
+      const std::string map = samples.DepthMapCsv();
+      if (map.find('\n') + 1 < map.size()) r.depth_map_csv = map;
+    }
+  }
   const Vec3 euler = hydro::EulerFromRotation(s.q_NB.toRotationMatrix()) * kRadToDeg;
   j["final"] = {{"t_s", s.t}, {"position_m", Vector(s.p_NB_N)}, {"euler_deg", Vector(euler)}};
   return r;

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include <GeographicLib/LocalCartesian.hpp>
+
 #include "vesselsim/controllers/local_tangent_plane.hpp"
 #include "vesselsim/sim/scenario.hpp"
 #include "vesselsim/sim/yaml_reader.hpp"
@@ -389,6 +391,7 @@ AutopilotSpec ReadAutopilot(YamlReader& r, const VesselSpec& vessel, const Origi
     a.leg_timeout = m->Number("leg_timeout_s", Range::Positive(1e7), a.leg_timeout);
     a.max_range = m->Number("max_range_m", Range::Positive(1e6), a.max_range);
     a.return_home = m->Choice("return_home", {"true", "false"}, "true") == "true";
+    a.sample_average = m->Number("sample_average_s", Range::Positive(3600), a.sample_average);
     const controllers::LocalTangentPlane plane(origin.latitude, origin.longitude);
     for (auto& w : m->MapList("waypoints")) {
       WaypointSpec wp;
@@ -422,6 +425,91 @@ AutopilotSpec ReadAutopilot(YamlReader& r, const VesselSpec& vessel, const Origi
   return a;
 }
 
+// A set of water-quality parameters; `absolute` values get their physical ranges (pH 0-14,
+// concentrations >= 0), gradients and rates any sign.
+void ReadWaterSample(YamlReader& r, hydro::WaterSample& s, bool absolute, double scale = 1.0) {
+  const auto& names = hydro::WaterParameterNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    Range range{};
+    if (absolute) {
+      range = names[i] == "ph" ? Range::Between(0, 14)
+              : names[i] == "temperature_c" ? Range::Between(-5, 60)
+              : names[i] == "do_mg_l" ? Range::Between(0, 25)
+                                      : Range::NonNegative(1e6);
+    }
+    hydro::Parameter(s, i) = r.Number(names[i], range, hydro::Parameter(s, i) * scale) / scale;
+  }
+  r.Finish();
+}
+
+std::vector<double> ReadPerParameter(YamlReader& r, double scale) {
+  hydro::WaterSample zero;
+  for (std::size_t i = 0; i < hydro::WaterParameterNames().size(); ++i) hydro::Parameter(zero, i) = 0;
+  ReadWaterSample(r, zero, false, scale);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < hydro::WaterParameterNames().size(); ++i) out.push_back(hydro::Parameter(zero, i));
+  return out;
+}
+
+// A position given as north_m/east_m or latitude_deg/longitude_deg (through the origin).
+Eigen::Vector2d ReadPlace(YamlReader& r, const OriginSpec& origin) {
+  if (r.Has("latitude_deg") || r.Has("longitude_deg")) {
+    const double lat = r.Number("latitude_deg", Range::Between(-90, 90)), lon = r.Number("longitude_deg", Range::Between(-180, 180));
+    const GeographicLib::LocalCartesian plane(origin.latitude / kDeg, origin.longitude / kDeg, origin.height);
+    double e = 0, n = 0, u = 0;
+    plane.Forward(lat, lon, origin.height, e, n, u);
+    return {n, e};
+  }
+  return {r.Number("north_m", Range::Between(-1e5, 1e5), 0.0), r.Number("east_m", Range::Between(-1e5, 1e5), 0.0)};
+}
+
+WaterQualityEnvSpec ReadWaterQuality(YamlReader& w, const OriginSpec& origin) {
+  WaterQualityEnvSpec q;
+  q.enabled = true;
+  hydro::WaterQualitySpec& f = q.field;
+  if (auto b = w.Map("background")) ReadWaterSample(*b, f.background, true);
+  if (auto g = w.Map("gradient_north_per_m")) f.gradient_north = ReadPerParameter(*g, 1.0);
+  if (auto g = w.Map("gradient_east_per_m")) f.gradient_east = ReadPerParameter(*g, 1.0);
+  if (auto g = w.Map("rate_per_hour")) {
+    f.rate = ReadPerParameter(*g, 1.0);
+    for (double& x : f.rate) x /= 3600.0;
+  }
+  f.mixing_depth = w.Number("mixing_depth_m", Range::Positive(100), f.mixing_depth);
+  f.transverse_diffusion = w.Number("transverse_diffusion_m2_s", Range::Positive(100), f.transverse_diffusion);
+  q.lab_temperature = w.Number("lab_temperature_c", Range::Between(0, 50), q.lab_temperature);
+  for (auto& o : w.MapList("outfalls")) {
+    hydro::Outfall out;
+    out.name = o.Text("name", "outfall_" + std::to_string(f.outfalls.size() + 1));
+    out.position_N = ReadPlace(o, origin);
+    out.discharge = o.Number("discharge_m3_s", Range::Positive(1000));
+    out.effluent = f.background;
+    if (auto e = o.Map("effluent")) ReadWaterSample(*e, out.effluent, true);
+    o.Finish();
+    f.outfalls.push_back(out);
+  }
+  w.Finish();
+  return q;
+}
+
+ProbeSpec ReadProbe(YamlReader& r) {
+  ProbeSpec p;
+  p.mark = r.Mark();
+  p.name = r.Text("name", "");
+  if (p.name.empty()) r.Error("name", "a name for the probe", "no value");
+  p.kind = r.Choice("kind", {"ph", "ec", "temperature", "do", "turbidity", "depth"}, "");
+  if (p.kind.empty()) r.Error("kind", "one of ph, ec, temperature, do, turbidity, depth", "no value");
+  if (!r.Has("position_m")) r.Error("position_m", "a list of 3 numbers [x, y, z] in the vessel frame", "no value");
+  p.position = r.Vector3("position_m", Range::Between(-100, 100), Vec3::Zero());
+  p.rate = ReadRate(r, p.rate, p.rate_mark);
+  p.time_constant = r.Number("time_constant_s", Range::NonNegative(3600), p.time_constant);
+  p.noise = r.Number("noise", Range::NonNegative(1e6), 0.0);
+  p.resolution = r.Number("resolution", Range::NonNegative(1e6), 0.0);
+  p.offset = r.Number("offset", Range::Between(-1e6, 1e6), 0.0);
+  p.drift_per_hour = r.Number("drift_per_hour", Range::Between(-1e6, 1e6), 0.0);
+  r.Finish();
+  return p;
+}
+
 VesselSpec ReadVessel(YamlReader& v) {
   VesselSpec spec;
   spec.mark = v.Mark();
@@ -444,6 +532,12 @@ VesselSpec ReadVessel(YamlReader& v) {
     }
   }
   if (auto sensors = v.Map("sensors")) spec.sensors = ReadSensors(*sensors);
+  for (auto& p : v.MapList("probes")) {
+    spec.probes.push_back(ReadProbe(p));
+    for (std::size_t i = 0; i + 1 < spec.probes.size(); ++i) {
+      if (spec.probes[i].name == spec.probes.back().name) p.Error("name", "a name no other probe has", "'" + spec.probes.back().name + "' again");
+    }
+  }
   if (auto n = v.Map("nomoto")) {
     spec.nomoto.mark = n->Mark();
     spec.nomoto.K = n->Number("K_rad_s_per_Nm", Range::Between(-1e3, 1e3));
@@ -567,6 +661,24 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
       o->Finish();
     }
     if (auto w = e->Map("waves")) s.environment.waves = ReadWaves(*w);
+    if (auto q = e->Map("water_quality")) {
+      const bool bathymetry = s.environment.water_quality.has_bathymetry;
+      const hydro::Bathymetry bed = s.environment.water_quality.bathymetry;
+      s.environment.water_quality = ReadWaterQuality(*q, s.environment.origin);
+      s.environment.water_quality.has_bathymetry = bathymetry;
+      s.environment.water_quality.bathymetry = bed;
+    }
+    if (auto b = e->Map("bathymetry")) {
+      hydro::Bathymetry& bed = s.environment.water_quality.bathymetry;
+      s.environment.water_quality.has_bathymetry = true;
+      bed.centre_N = ReadPlace(*b, s.environment.origin);
+      bed.direction = b->Number("direction_deg", Range::Between(-360, 360), 0.0) * kDeg;
+      bed.half_width = b->Number("half_width_m", Range::Positive(1e5), bed.half_width);
+      bed.max_depth = b->Number("max_depth_m", Range::NonNegative(1e4), bed.max_depth);
+      bed.bank_depth = b->Number("bank_depth_m", Range::NonNegative(1e4), bed.bank_depth);
+      bed.minimum = b->Number("minimum_m", Range::NonNegative(1e4), bed.minimum);
+      b->Finish();
+    }
     if (auto wind = e->Map("wind")) {
       WindSpec& ws = s.environment.wind;
       ws.speed = wind->Number("speed_m_s", Range::NonNegative(60));
@@ -610,6 +722,33 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
     a->Finish();
   }
   if (auto a = top.Map("autopilot")) s.autopilot = ReadAutopilot(*a, s.vessel, s.environment.origin);
+  if (auto r = top.Map("radio")) {
+    RadioSpec& radio = s.radio;
+    radio.enabled = r->Choice("enabled", {"true", "false"}, "true") == "true";
+    radio.baud = r->Number("baud", Range::Between(300, 1e7), radio.baud);
+    radio.sample_bytes = r->Integer("sample_bytes", 8, 100000, radio.sample_bytes);
+    radio.telemetry_bytes = r->Integer("telemetry_bytes", 8, 100000, radio.telemetry_bytes);
+    radio.telemetry_rate = r->Number("telemetry_hz", Range::NonNegative(1000), radio.telemetry_rate);
+    radio.range = r->Number("range_m", Range::Positive(1e6), radio.range);
+    radio.range_width = r->Number("range_width_m", Range::Positive(1e6), radio.range_width);
+    radio.latency = r->Number("latency_s", Range::NonNegative(60), radio.latency);
+    radio.retry = r->Number("retry_s", Range::Positive(3600), radio.retry);
+    for (auto& o : r->MapList("outages")) {
+      radio.outages.push_back({o.Number("start_s", Range::NonNegative(1e7)), o.Number("duration_s", Range::Positive(1e7))});
+      o.Finish();
+    }
+    if (auto sh = r->Map("shore")) {
+      const Eigen::Vector2d p = ReadPlace(*sh, s.environment.origin);
+      radio.shore_N = Vec3(p.x(), p.y(), 0);
+      sh->Finish();
+    }
+    r->Finish();
+  }
+  if (auto n = top.Map("nmea")) {
+    s.nmea.enabled = n->Choice("enabled", {"true", "false"}, "true") == "true";
+    s.nmea.start_utc = n->Text("start_utc", s.nmea.start_utc);
+    n->Finish();
+  }
   if (auto r = top.Map("render")) {
     s.render.frames = r->Choice("frames", {"true", "false"}, "true") == "true";
     s.render.camera_mark = r->MarkOf("camera");

@@ -30,7 +30,8 @@ vesselsim_test_suite(vesselsim_sim_tests unit
   sim/csv_table_test.cpp
   sim/atomic_file_test.cpp
   sim/sensors_test.cpp
-  sim/autopilot_input_test.cpp)
+  sim/autopilot_input_test.cpp
+  sim/sampling_mission_test.cpp)
 target_link_libraries(vesselsim_sim_tests PRIVATE vesselsim_sim)
 
 vesselsim_test_suite(vesselsim_regression_tests regression
@@ -38,7 +39,8 @@ vesselsim_test_suite(vesselsim_regression_tests regression
   sim/paper_tables_test.cpp
   sim/seakeeping_test.cpp
   sim/damping_calibration_test.cpp
-  sim/autopilot_regression_test.cpp)
+  sim/autopilot_regression_test.cpp
+  sim/field_day_regression_test.cpp)
 target_link_libraries(vesselsim_regression_tests PRIVATE vesselsim_sim)
 
 vesselsim_test_suite(vesselsim_cli_tests cli

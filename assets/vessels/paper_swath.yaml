@@ -44,6 +44,12 @@ sensors:             # u-blox NEO-6M class GPS, HMC5883L class compass, MPU-6050
   gps: {rate_hz: 5, noise_m: 1.0, correlation_time_s: 20, antenna_m: [0.0, 0.0, -0.65]}
   compass: {rate_hz: 10, noise_deg: 1.0, bias_deg: 0.0}
   imu: {rate_hz: 50, gyro_noise_deg_s: 0.3}
+probes:              # tips in the pipe casings beside the thrusters (the paper's pH and EC sensors), a
+                     # thermistor in the EC cell, and a depth sounder between the pontoons at keel level
+  - {name: ph, kind: ph, position_m: [0.40, -0.40, -0.03], rate_hz: 1, time_constant_s: 12, noise: 0.01, resolution: 0.01}
+  - {name: ec, kind: ec, position_m: [-0.40, 0.40, -0.03], rate_hz: 1, time_constant_s: 4, noise: 10, resolution: 1}
+  - {name: temperature, kind: temperature, position_m: [-0.40, 0.40, -0.03], rate_hz: 1, time_constant_s: 15, noise: 0.05, resolution: 0.1}
+  - {name: depth, kind: depth, position_m: [0.0, 0.0, 0.0], rate_hz: 2, time_constant_s: 0.2, noise: 0.02, resolution: 0.01}
 points:              # where the paper measured bow and stern responses, and the pH probe's casing
   - {name: bow, position_m: [0.45, 0.0, -0.466]}
   - {name: stern, position_m: [-0.45, 0.0, -0.466]}

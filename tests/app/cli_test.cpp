@@ -274,5 +274,30 @@ TEST(Cli, AutopilotAnalyzeDrawsItsPlots) {
   for (const char* f : {"root_locus.png", "step.png", "bode.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
 }
 
+TEST(Cli, WqiKeepsItsContract) {
+  const Result r = Cli({"wqi", "--do", "90", "--bod", "1", "--cod", "5", "--an", "0.05", "--ss", "10", "--ph", "7.2", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["wqi"].get<double>(), 95.147, 1e-3);
+  EXPECT_EQ(j["class"], "I");
+  EXPECT_EQ(j["status"], "clean");
+  for (const char* k : {"do", "bod", "cod", "an", "ss", "ph"}) EXPECT_TRUE(j["subindices"].contains(k)) << k;
+  EXPECT_EQ(Cli({"wqi", "--do", "90", "--bod", "1", "--cod", "5", "--an", "0.05", "--ss", "10", "--ph", "14.5"}).code, 2);
+  EXPECT_EQ(Cli({"wqi", "--do", "90", "--bod", "1", "--cod", "-5", "--an", "0.05", "--ss", "10", "--ph", "7"}).code, 2);
+}
+
+TEST(Cli, AFieldDayWritesSamplesAndShoreLogsThatWqiReads) {
+  const fs::path dir = TempDir("field_day");
+  ASSERT_EQ(Cli({"run", testing::SourcePath("scenarios/swath_sungai_pasu_field_day.yaml"), "-o", dir.string(), "-q",
+                 "--no-plots"}).code, 0);
+  for (const char* f : {"samples.csv", "shore.csv", "nmea.txt"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  const Result r = Cli({"wqi", "--samples", (dir / "samples.csv").string(), "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["samples"].size(), 3u);
+  const auto summary = ReadJson(dir / "summary.json");
+  EXPECT_NEAR(j["samples"][0]["wqi"].get<double>(), summary["water_quality"]["samples"][0]["wqi"].get<double>(), 1e-6);
+}
+
 }  // namespace
 }  // namespace vesselsim::app

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "vesselsim/hydro/water_quality.hpp"
 #include "vesselsim/hydro/water_quality_index.hpp"
@@ -67,6 +71,41 @@ TEST(Inwqs, ClassesAtTheirLimits) {
   EXPECT_EQ(InwqsClassify(0.1, 1, 10, 25, 7, 5.5).ph, "III");
   EXPECT_EQ(InwqsClassify(0.1, 1, 10, 25, 7, 4.9).ph, "V");
   EXPECT_EQ(InwqsClassify(2.8, 1, 10, 25, 7, 7).overall, "V");
+}
+
+TEST(Inwqs, LimitsAgreeWithThePapersTable3) {
+  // assets/standards/inwqs_paper_table3.csv: the upper limits of classes I, IIA, III, IV of NH3-N,
+  // BOD and COD, and the lower DO limit of class I.
+  std::ifstream in(std::string(VESSELSIM_SOURCE_DIR) + "/assets/standards/inwqs_paper_table3.csv");
+  ASSERT_TRUE(in);
+  std::string line;
+  std::getline(in, line);
+  int checked = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+    const auto cls = [&](double v) {
+      if (c[0] == "ammoniacal_nitrogen") return InwqsClassify(v, 0, 0, 0, 8, 7).an;
+      if (c[0] == "bod") return InwqsClassify(0, v, 0, 0, 8, 7).bod;
+      return InwqsClassify(0, 0, v, 0, 8, 7).cod;
+    };
+    if (c[0] == "ammoniacal_nitrogen" || c[0] == "bod" || c[0] == "cod") {
+      const char* names[] = {"I", "II", "III", "IV"};
+      const int columns[] = {2, 3, 5, 6};
+      for (int k = 0; k < 4; ++k) {
+        const double limit = std::stod(c[static_cast<std::size_t>(columns[k])]);
+        EXPECT_EQ(cls(limit), names[k]) << c[0] << " at " << limit;
+        EXPECT_NE(cls(limit * 1.01), names[k]) << c[0] << " above " << limit;
+        ++checked;
+      }
+    }
+    if (c[0] == "do") {
+      EXPECT_EQ(InwqsClassify(0, 0, 0, 0, std::stod(c[2]), 7).do_mg_l, "I");
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 13);
 }
 
 TEST(Conductivity, Iso7888FactorsMatchThePublishedTable) {

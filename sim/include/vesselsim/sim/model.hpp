@@ -18,6 +18,7 @@
 #include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/hydro/thruster.hpp"
 #include "vesselsim/sim/scenario.hpp"
+#include "vesselsim/sim/probes.hpp"
 #include "vesselsim/sim/sensors.hpp"
 
 namespace vesselsim::sim {
@@ -72,7 +73,8 @@ struct Model {
   std::shared_ptr<const controllers::AutopilotConfig> autopilot;
   std::int64_t autopilot_every = 0;
   std::vector<std::size_t> autopilot_thrusters;
-  controllers::PidGains heading_gains;      // as given or designed on the vessel's Nomoto model
+  controllers::PidGains heading_gains;
+  ProbeSuite probes;                        // water-quality probes, the river's field and bed      // as given or designed on the vessel's Nomoto model
   std::vector<NamedPoint> points_B;    // reported points, body frame; bow and stern by default
   std::vector<std::string> warnings;   // valid but doubtful input (a sea too steep for linear theory)
   // The wave model of the pressure integration: how many stations, and its estimated RMS error in

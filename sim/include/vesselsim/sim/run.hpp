@@ -20,6 +20,9 @@ struct RunResult {
   std::optional<DecayResult> decay;
   std::string decay_error;     // why the decay analysis found nothing, if it was asked for
   nlohmann::json summary;      // everything above, as summary.json
+  // Sampling missions (a vessel with probes, or a radio): DIR/samples.csv, DIR/shore.csv, DIR/nmea.txt,
+  // DIR/depth_map.csv.
+  std::string samples_csv, shore_csv, nmea, depth_map_csv;
 };
 
 // Log columns, each with its unit: time, NED position of the CG, heave from equilibrium, ZYX Euler

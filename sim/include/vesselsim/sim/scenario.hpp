@@ -17,6 +17,7 @@
 #include "vesselsim/hydro/added_mass.hpp"
 #include "vesselsim/hydro/linear_waves.hpp"
 #include "vesselsim/hydro/thruster.hpp"
+#include "vesselsim/hydro/water_quality.hpp"
 #include "vesselsim/sim/input_error.hpp"
 
 namespace vesselsim::sim {
@@ -148,9 +149,24 @@ struct NomotoSpec {
   SourceMark mark;
 };
 
+// A water-quality probe or the depth sounder on its mount (sim/probes.hpp).
+struct ProbeSpec {
+  std::string name;
+  std::string kind;              // ph, ec, temperature, do, turbidity, depth
+  Vec3 position = Vec3::Zero();  // [m] in V: the sensing tip
+  double rate = 1;               // [Hz] readings
+  double time_constant = 5;      // [s] first-order response (63 % after one time constant)
+  double noise = 0;              // 1-sigma, in the reading's unit
+  double resolution = 0;         // the reading's last digit (0: none)
+  double offset = 0;             // calibration error, in the reading's unit (pH: in pH units at 25 C)
+  double drift_per_hour = 0;     // added to the offset per hour of the run
+  SourceMark rate_mark, mark;
+};
+
 struct VesselSpec {
   std::string name;
   std::vector<ThrusterMountSpec> thrusters;
+  std::vector<ProbeSpec> probes;
   SensorsSpec sensors;
   NomotoSpec nomoto;
   std::vector<NamedPoint> points;
@@ -199,8 +215,18 @@ struct OriginSpec {
   double height = 60;                                    // [m] above the WGS84 ellipsoid
 };
 
+// The river's chemistry (hydro/water_quality.hpp) and bed, with positions in NED metres.
+struct WaterQualityEnvSpec {
+  bool enabled = false;
+  hydro::WaterQualitySpec field;
+  double lab_temperature = 21;   // [deg C] where bottle samples are measured (the paper's lab)
+  bool has_bathymetry = false;
+  hydro::Bathymetry bathymetry;
+};
+
 struct EnvironmentSpec {
   OriginSpec origin;
+  WaterQualityEnvSpec water_quality;
   double water_density = 1000;  // [kg/m^3] fresh water
   double gravity = 9.81;        // [m/s^2]
   double depth = 100;           // [m] water depth (finite-depth waves)
@@ -260,6 +286,7 @@ struct AutopilotSpec {
   std::vector<WaypointSpec> waypoints;
   double acceptance_radius = 3, leg_timeout = 300, max_range = 5000;  // [m], [s], [m] from the origin
   bool return_home = true;
+  double sample_average = 10;          // [s] probe readings averaged over the end of each hold
   // Manoeuvre mode: an approach at cruise_surge holding the initial heading, then at `start` an open
   // loop yaw command of `delta` (in "rudder degrees": delta / 35 deg of the largest yaw moment the
   // thrusters give), switched at +-switch_heading for a zig-zag.
@@ -277,6 +304,29 @@ struct RenderSpec {
   bool video = true;                // run.mp4 and run.gif when ffmpeg is installed
 };
 
+// The boat-to-shore radio (sim/radio_link.hpp): an XBee-class serial link.
+struct RadioSpec {
+  bool enabled = false;
+  double baud = 9600;            // [bit/s] the serial rate (XBee S1/S2 default 9600)
+  int sample_bytes = 96;         // [B] a sample packet, framing included
+  int telemetry_bytes = 48;      // [B] a position/heading packet
+  double telemetry_rate = 1;     // [Hz]
+  double range = 120;            // [m] where half of the packets are lost (XBee S1 outdoors: ~100 m)
+  double range_width = 20;       // [m] how sharply the loss rises around `range`
+  double latency = 0.02;         // [s] fixed, on top of the serial time
+  double retry = 1.0;            // [s] resend an unacknowledged sample after
+  struct Outage {
+    double start = 0, duration = 0;  // [s]
+  };
+  std::vector<Outage> outages;   // no packet gets through
+  Vec3 shore_N = Vec3::Zero();   // [m] the shore station (default: the origin)
+};
+
+struct NmeaSpec {
+  bool enabled = false;          // DIR/nmea.txt: GGA, RMC, HDT at the GPS rate
+  std::string start_utc = "2021-06-15T02:00:00Z";  // the run's t = 0 (10:00 Malaysia time)
+};
+
 struct Scenario {
   std::string path;  // the file it was read from
   std::string name, description;
@@ -288,6 +338,8 @@ struct Scenario {
   AnalysisSpec analysis;
   AutopilotSpec autopilot;
   RenderSpec render;
+  RadioSpec radio;
+  NmeaSpec nmea;
   SourceMark dt_mark, log_rate_mark;
 };
 
