@@ -18,16 +18,18 @@ Eigen::Vector3f ColorFor(const std::string& name) {
 render::VesselVisual BuildVesselVisual(const sim::Model& m) {
   const sim::VesselGeometry g = sim::BuildVesselGeometry(m.scenario.vessel);
   render::VesselVisual v;
-  render::VisualPart hull{"hull", {}, {0.93f, 0.93f, 0.89f}}, deck{"deck", {}, {0.66f, 0.48f, 0.30f}};
-  hull.mesh_B.vertices = g.hull_V.vertices;
-  deck.mesh_B.vertices = g.hull_V.vertices;
-  for (std::size_t i = 0; i < g.hull_V.triangles.size(); ++i) {
-    (i >= g.deck_first_triangle ? deck : hull).mesh_B.triangles.push_back(g.hull_V.triangles[i]);
-  }
-  for (render::VisualPart* p : {&hull, &deck}) {
-    if (p->mesh_B.triangles.empty()) continue;
-    p->mesh_B.Transform(hydro::Mat3::Identity(), -m.cg_V);
-    v.parts.push_back(*p);
+  // One visual part per coloured surface part (a single off-white part where the hull has none).
+  std::vector<sim::SurfacePart> parts = g.surface_parts;
+  if (parts.empty()) parts.push_back({"hull", 0, {0.93f, 0.93f, 0.89f}});
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const std::size_t end = k + 1 < parts.size() ? parts[k + 1].first_triangle : g.hull_V.triangles.size();
+    render::VisualPart p{parts[k].name, {}, parts[k].color};
+    p.mesh_B.vertices = g.hull_V.vertices;
+    p.mesh_B.triangles.assign(g.hull_V.triangles.begin() + static_cast<std::ptrdiff_t>(parts[k].first_triangle),
+                              g.hull_V.triangles.begin() + static_cast<std::ptrdiff_t>(end));
+    if (p.mesh_B.triangles.empty()) continue;
+    p.mesh_B.Transform(hydro::Mat3::Identity(), -m.cg_V);
+    v.parts.push_back(std::move(p));
   }
   for (const sim::MassItem& item : m.scenario.vessel.masses) {
     if (item.size.minCoeff() <= 0) continue;

@@ -1,12 +1,15 @@
 #include "vesselsim/sim/mesh_file.hpp"
 
+#include <array>
+#include <map>
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 namespace vesselsim::sim {
 
-hydro::TriangleMesh LoadMeshFile(const std::string& path, const SourceMark& mark) {
+hydro::TriangleMesh LoadMeshFile(const std::string& path, const SourceMark& mark, std::vector<SurfacePart>* parts) {
   Assimp::Importer importer;
   // Vertices are joined by position only: normals and texture seams must not split the surface.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TEXCOORDS |
@@ -18,20 +21,34 @@ hydro::TriangleMesh LoadMeshFile(const std::string& path, const SourceMark& mark
     throw InputError({{mark, "a mesh file assimp can read", "'" + path + "': " + importer.GetErrorString(), {}}});
   }
   hydro::TriangleMesh mesh;
+  std::map<std::array<double, 3>, int> welded;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* in = scene->mMeshes[m];
     if (!(in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-    hydro::TriangleMesh part;
+    // Vertices are welded to those of earlier meshes at the same position (exactly: the file wrote
+    // the same numbers on both sides of a material seam).
+    std::vector<int> index(in->mNumVertices);
     for (unsigned v = 0; v < in->mNumVertices; ++v) {
-      part.vertices.emplace_back(in->mVertices[v].x, in->mVertices[v].y, in->mVertices[v].z);
+      const std::array<double, 3> key{in->mVertices[v].x, in->mVertices[v].y, in->mVertices[v].z};
+      const auto [it, added] = welded.emplace(key, static_cast<int>(mesh.vertices.size()));
+      if (added) mesh.vertices.emplace_back(key[0], key[1], key[2]);
+      index[v] = it->second;
+    }
+    if (parts) {
+      SurfacePart sp;
+      sp.first_triangle = mesh.triangles.size();
+      const aiMaterial* material = scene->mMaterials[in->mMaterialIndex];
+      aiString name;
+      if (material->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) sp.name = name.C_Str();
+      aiColor3D diffuse;
+      if (material->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS) sp.color = {diffuse.r, diffuse.g, diffuse.b};
+      parts->push_back(sp);
     }
     for (unsigned f = 0; f < in->mNumFaces; ++f) {
       const aiFace& face = in->mFaces[f];
       if (face.mNumIndices != 3) continue;
-      part.triangles.push_back({static_cast<int>(face.mIndices[0]), static_cast<int>(face.mIndices[1]),
-                                static_cast<int>(face.mIndices[2])});
+      mesh.triangles.push_back({index[face.mIndices[0]], index[face.mIndices[1]], index[face.mIndices[2]]});
     }
-    mesh.Append(part);
   }
   if (mesh.triangles.empty()) {
     throw InputError({{mark, "a mesh file with triangles", "'" + path + "' has none", {}}});

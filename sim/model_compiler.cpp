@@ -18,6 +18,9 @@ namespace {
 using hydro::MassProperties;
 using hydro::TriangleMesh;
 
+// Renderer colours of the parametric hulls: off-white PVC pipe, marine plywood.
+const Eigen::Vector3f kPvcColor(0.93f, 0.93f, 0.89f), kPlywoodColor(0.66f, 0.48f, 0.30f);
+
 std::string Fmt(double v, int precision = 4) {
   std::ostringstream s;
   s.precision(precision);
@@ -55,7 +58,7 @@ VesselGeometry BuildSwath(const SwathHull& s, const VesselSpec& v) {
   }
   const Vec3 deck_size(s.deck_length, s.deck_width, s.deck_thickness);
   const Vec3 deck_centre(0, 0, z_strut_top - s.deck_thickness / 2);
-  g.deck_first_triangle = g.hull_V.triangles.size();
+  g.surface_parts = {{"pvc", 0, kPvcColor}, {"deck", g.hull_V.triangles.size(), kPlywoodColor}};
   g.hull_V.Append(hydro::MakeBox(deck_centre, deck_size, 2));
   parts.push_back(hydro::SolidBox(v.deck_density * deck_size.prod(), deck_centre, deck_size));
   g.mass_V = hydro::Combine(parts);
@@ -79,8 +82,8 @@ void AddWigleyStrips(const WigleyHull& w, double centre_y, std::vector<hydro::Sl
   }
 }
 
-TriangleMesh BuildMeshHull(const MeshHull& m) {
-  TriangleMesh mesh = LoadMeshFile(m.path, m.path_mark);
+TriangleMesh BuildMeshHull(const MeshHull& m, std::vector<SurfacePart>* parts) {
+  TriangleMesh mesh = LoadMeshFile(m.path, m.path_mark, parts);
   // FLU -> FRD is a half turn about x.
   const Mat3 axes = m.axes == "FLU" ? Vec3(1, -1, -1).asDiagonal().toDenseMatrix() : Mat3::Identity();
   mesh.Transform(m.scale * axes, m.offset);
@@ -247,7 +250,7 @@ VesselGeometry BuildVesselGeometry(const VesselSpec& v) {
   } else if (const auto* c = std::get_if<CylinderHull>(&v.hull)) {
     g.hull_V = hydro::MakeCylinder(Vec3::Zero(), Vec3(0, 0, -c->height), c->diameter / 2, c->around, c->along);
   } else if (const auto* m = std::get_if<MeshHull>(&v.hull)) {
-    g.hull_V = BuildMeshHull(*m);
+    g.hull_V = BuildMeshHull(*m, &g.surface_parts);
   } else if (const auto* w = std::get_if<WigleyHull>(&v.hull)) {
     g.hull_V = hydro::MakeWigleyHull(w->length, w->beam, w->draft, w->depth, 0.0, w->along, w->down);
     AddWigleyStrips(*w, 0.0, g.cylinders_V);
@@ -260,7 +263,7 @@ VesselGeometry BuildVesselGeometry(const VesselSpec& v) {
     }
     const Vec3 deck_size(cat->deck_length, cat->deck_width, cat->deck_thickness);
     const Vec3 deck_centre(0, 0, -demi.depth - cat->deck_thickness / 2);
-    g.deck_first_triangle = g.hull_V.triangles.size();
+    g.surface_parts = {{"hull", 0, kPvcColor}, {"deck", g.hull_V.triangles.size(), kPlywoodColor}};
     g.hull_V.Append(hydro::MakeBox(deck_centre, deck_size, 2));
     g.mass_V = hydro::SolidBox(v.deck_density * deck_size.prod(), deck_centre, deck_size);
   }

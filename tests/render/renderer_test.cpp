@@ -136,6 +136,21 @@ TEST(Plot, WritesAPngOfTheAskedSize) {
   EXPECT_EQ(img.height, 500);
 }
 
+TEST(VesselVisual, MeshHullMaterialsGiveTheirColours) {
+  // An OBJ in two materials: welded across the seam it is a closed hull (it compiles), and the
+  // visual has one part per material with the .mtl's diffuse colour.
+  const std::string yaml = "name: painted\nvessel:\n  hull: {type: mesh, file: " +
+                           testing::SourcePath("assets/meshes/painted_box.obj") +
+                           ", axes: FLU}\n  mass_properties: {mass_kg: 500, cg_m: [0, 0, -0.1], inertia_kgm2: [40, 150, 180]}\n";
+  const auto model = sim::Compile(sim::LoadScenarioFromString(yaml, "painted.yaml"));
+  const VesselVisual v = app::BuildVesselVisual(*model);
+  ASSERT_EQ(v.parts.size(), 2u);
+  EXPECT_EQ(v.parts[0].name, "antifouling_red");
+  EXPECT_NEAR(v.parts[0].color.x(), 0.70f, 1e-6);
+  EXPECT_EQ(v.parts[1].name, "deck_white");
+  EXPECT_EQ(v.parts[0].mesh_B.TriangleCount() + v.parts[1].mesh_B.TriangleCount(), 12u);
+}
+
 TEST(Renderer, ImpossibleSizesAreRefused) {
   EXPECT_THROW(Renderer(0, 720, RedCube()), RenderError);
   EXPECT_THROW(Renderer(100000, 720, RedCube()), RenderError);

@@ -18,6 +18,7 @@
 #include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/hydro/thruster.hpp"
 #include "vesselsim/sim/scenario.hpp"
+#include "vesselsim/sim/mesh_file.hpp"
 #include "vesselsim/sim/probes.hpp"
 #include "vesselsim/sim/sensors.hpp"
 
@@ -95,7 +96,7 @@ struct VesselGeometry {
   hydro::TriangleMesh hull_V;
   hydro::MassProperties mass_V;
   std::vector<hydro::SlenderCylinder> cylinders_V;  // pontoons and struts, for strip theory
-  std::size_t deck_first_triangle = static_cast<std::size_t>(-1);  // hull_V's deck triangles start here (renderer)
+  std::vector<SurfacePart> surface_parts;  // coloured parts of hull_V for the renderer (PVC, deck, materials)
 };
 VesselGeometry BuildVesselGeometry(const VesselSpec& vessel);
 
