@@ -141,6 +141,42 @@ void PrintHydrostatics(const sim::Model& m, std::ostream& out) {
   out.unsetf(std::ios::floatfield);
 }
 
+// The autopilot's, mission's and samples' headline figures, one line each, from summary.json.
+void PrintRunFindings(const nlohmann::json& j, std::ostream& out) {
+  out << std::setprecision(4);
+  if (j.contains("autopilot") && j["autopilot"].contains("heading_steps")) {
+    for (const auto& st : j["autopilot"]["heading_steps"]) {
+      const auto& m = st["measured"];
+      out << "  heading step to " << st["to_deg"].get<double>() << " deg at " << st["t_s"].get<double>() << " s: overshoot "
+          << m["overshoot_pct"].get<double>() << " %, settled into +-2 deg after " << m["settling_time_s"].get<double>() << " s";
+      if (st.contains("predicted")) {
+        out << " (linear prediction " << st["predicted"]["overshoot_pct"].get<double>() << " %, "
+            << st["predicted"]["settling_time_s"].get<double>() << " s)";
+      }
+      out << "\n";
+    }
+  }
+  if (j.contains("mission")) {
+    for (const auto& w : j["mission"]["waypoints"]) {
+      out << "  " << w["name"].get<std::string>() << ": " << (w["reached"].get<bool>() ? "reached" : "NOT reached");
+      if (w["reached"].get<bool>()) out << " at " << w["time_s"].get<double>() << " s";
+      out << ", closest " << w["closest_approach_m"].get<double>() << " m\n";
+    }
+  }
+  if (j.contains("water_quality")) {
+    for (const auto& sm : j["water_quality"]["samples"]) {
+      out << "  sample " << sm["sequence"].get<long>() << " at " << sm["waypoint"].get<std::string>() << ": WQI "
+          << sm["wqi"].get<double>() << " (class " << sm["class"].get<std::string>() << ", " << sm["status"].get<std::string>()
+          << "), INWQS " << sm["inwqs"]["overall"].get<std::string>();
+      if (sm.contains("delivered_s")) {
+        out << (sm["delivered_s"].is_null() ? ", not delivered" : ", ashore at " + std::to_string(sm["delivered_s"].get<double>()).substr(0, 6) + " s");
+      }
+      out << "\n";
+    }
+  }
+  for (const auto& w : j.value("warnings", nlohmann::json::array())) out << "  warning: " << w.get<std::string>() << "\n";
+}
+
 int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
   const sim::Scenario scenario = LoadWithOverrides(a);
   const bool frames = a.frames || scenario.render.frames;
@@ -173,6 +209,7 @@ int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
     } else if (!r.decay_error.empty()) {
       out << "  " << model->decay_signal << " decay: not measured: " << r.decay_error << "\n";
     }
+    PrintRunFindings(r.summary, out);
     out << "  wrote " << log_path << "\n  wrote " << summary_path << "\n";
   }
   bool pictures = true;

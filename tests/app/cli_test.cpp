@@ -299,5 +299,13 @@ TEST(Cli, AFieldDayWritesSamplesAndShoreLogsThatWqiReads) {
   EXPECT_NEAR(j["samples"][0]["wqi"].get<double>(), summary["water_quality"]["samples"][0]["wqi"].get<double>(), 1e-6);
 }
 
+TEST(Cli, RunPrintsTheAutopilotsHeadlineFigures) {
+  const fs::path dir = TempDir("heading_step");
+  const Result r = Cli({"run", testing::SourcePath("scenarios/swath_heading_step.yaml"), "-o", dir.string(), "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("heading step to 30 deg at 10 s: overshoot"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(linear prediction"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace vesselsim::app
