@@ -1,11 +1,15 @@
 #include "run_plots.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <limits>
 #include <numbers>
 
 #include "vesselsim/controllers/transfer_function.hpp"
+#include "vesselsim/sim/csv_table.hpp"
+#include "vesselsim/sim/sampling_mission.hpp"
 #include "vesselsim/render/plot.hpp"
 
 namespace vesselsim::app {
@@ -142,6 +146,20 @@ std::vector<std::string> WriteRunPlots(const sim::Model& m, const sim::RunResult
     }
     track.series = {fixes, path, points, home};
     files.push_back(Write(dir, "track.png", {track}, 900));
+  }
+  if (!r.depth_map_csv.empty()) {
+    // The sounder's depth map: cells coloured by depth, blue shallow to red deep.
+    const sim::CsvTable map = sim::ParseCsv(r.depth_map_csv, "depth_map.csv");
+    Series cells("", map.Column(map.Find("east_m")), map.Column(map.Find("north_m")), Series::Style::kPoints);
+    cells.values = map.Column(map.Find("depth_m"));
+    const auto [lo, hi] = std::minmax_element(cells.values.begin(), cells.values.end());
+    std::ostringstream label;
+    label.precision(3);
+    label << "depth " << *lo << " m (blue) to " << *hi << " m (red), " << sim::SamplingMission::kDepthCell << " m cells";
+    cells.label = label.str();
+    Panel depth("depth map from the sounder along the track", "east [m]", "north [m]", {cells});
+    depth.equal_axes = true;
+    files.push_back(Write(dir, "depth_map.png", {depth}, 900));
   }
   return files;
 }

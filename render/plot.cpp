@@ -74,7 +74,21 @@ void DrawPanel(const Panel& p, int index, int count) {
     }
     for (std::size_t piece = 0; piece < xs.size(); ++piece) {
       const PLINT n = static_cast<PLINT>(xs[piece].size());
-      if (s.style == Series::Style::kPoints) {
+      if (s.style == Series::Style::kPoints && !s.values.empty() && s.values.size() == s.x.size() && xs.size() == 1) {
+        // Colour by value along a straight blue-to-red ramp (PLplot's default passes through black).
+        const PLFLT pos[] = {0.0, 1.0}, red[] = {0.12, 0.84}, green[] = {0.47, 0.15}, blue[] = {0.71, 0.16};
+        plscmap1n(256);
+        plscmap1l(1, 2, pos, red, green, blue, nullptr);
+        const auto [lo, hi] = std::minmax_element(s.values.begin(), s.values.end());
+        const double span = *hi - *lo > 0 ? *hi - *lo : 1.0;
+        plschr(0, 0.45);
+        for (std::size_t point = 0; point < xs[piece].size(); ++point) {
+          plcol1((s.values[point] - *lo) / span);
+          plstring(1, &xs[piece][point], &ys[piece][point], "●");
+        }
+        plschr(0, 0.8);
+        plcol0(color);
+      } else if (s.style == Series::Style::kPoints) {
         plschr(0, 0.45);
         plstring(n, xs[piece].data(), ys[piece].data(), "●");
         plschr(0, 0.8);

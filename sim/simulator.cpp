@@ -93,7 +93,8 @@ Vec6 Simulator::Acceleration(const State& state, StepForces* forces) const {
 void Simulator::UpdateControl(State& s) const {
   const Model& m = *model_;
   if (m.thrusters.empty()) return;
-  SampleSensors(m.sensors, s, m.dt, s.sensors);
+  // Sensors are read only where someone reads them: the autopilot, or the NMEA output.
+  if (s.autopilot || m.scenario.nmea.enabled) SampleSensors(m.sensors, s, m.dt, s.sensors);
   if (s.autopilot && s.step % m.autopilot_every == 0) {
     // The firmware sees the sensor readings and nothing else of the state.
     s.autopilot_output = s.autopilot->Update(s.sensors.latest);

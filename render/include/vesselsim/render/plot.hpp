@@ -17,6 +17,7 @@ struct Series {
       : label(std::move(l)), x(std::move(xs)), y(std::move(ys)), style(st), color(c) {}
   std::string label;
   std::vector<double> x, y;
+  std::vector<double> values;  // kPoints: a value per point, coloured blue (low) to red (high)
   Style style = Style::kLine;
   std::array<int, 3> color{31, 119, 180};  // RGB 0-255
 };
