@@ -23,30 +23,29 @@ double PwmCalibration::PwmFor(double f) const {
   return (1 - u) * pwm[i - 1] + u * pwm[i];
 }
 
-Autopilot::Autopilot(AutopilotConfig config)
-    : config_(std::move(config)),
-      allocator_(config_.thrusters),
-      heading_pid_(config_.heading),
-      plane_(config_.home_latitude, config_.home_longitude),
-      mission_(config_.mission) {
-  PidConfig pid = config_.heading;
-  pid.output_limit = std::min(pid.output_limit, allocator_.MaxYawMoment());
-  heading_pid_ = Pid(pid);
+Autopilot::Fixed::Fixed(AutopilotConfig c)
+    : config(std::move(c)), allocator(config.thrusters), plane(config.home_latitude, config.home_longitude),
+      heading(config.heading) {
+  heading.output_limit = std::min(heading.output_limit, allocator.MaxYawMoment());
 }
+
+Autopilot::Autopilot(AutopilotConfig config)
+    : fixed_(std::make_shared<const Fixed>(std::move(config))), heading_pid_(fixed_->heading), mission_(fixed_->config.mission) {}
 
 std::vector<double> Autopilot::NeutralPwm() const {
   std::vector<double> pwm;
-  for (const PwmCalibration& c : config_.calibration) pwm.push_back(c.neutral_pwm);
+  for (const PwmCalibration& c : fixed_->config.calibration) pwm.push_back(c.neutral_pwm);
   return pwm;
 }
 
 void Autopilot::TrackGps(const GpsFix& fix) {
   if (fix.sequence == last_sequence_) return;
-  const Eigen::Vector2d p = plane_.NorthEast(fix.latitude, fix.longitude);
+  const Eigen::Vector2d p = fixed_->plane.NorthEast(fix.latitude, fix.longitude);
   if (position_ && fix.t > last_fix_t_) {
     const double dt = fix.t - last_fix_t_;
     const Eigen::Vector2d v = (p - *position_) / dt;
-    const double a = config_.speed_filter_s > 0 ? 1 - std::exp(-dt / config_.speed_filter_s) : 1.0;
+    const double tau = fixed_->config.speed_filter_s;
+    const double a = tau > 0 ? 1 - std::exp(-dt / tau) : 1.0;
     velocity_ += a * (v - velocity_);
   }
   position_ = p;
@@ -55,7 +54,7 @@ void Autopilot::TrackGps(const GpsFix& fix) {
 }
 
 AutopilotOutput Autopilot::Update(const SensorReadings& in) {
-  const AutopilotConfig& c = config_;
+  const AutopilotConfig& c = fixed_->config;
   AutopilotOutput out;
   if (in.gps) TrackGps(*in.gps);
 
@@ -135,7 +134,7 @@ AutopilotOutput Autopilot::Update(const SensorReadings& in) {
   }
   out.surge_request = surge;
   out.yaw_request = yaw;
-  out.allocation = allocator_.Allocate(surge, 0.0, yaw);
+  out.allocation = fixed_->allocator.Allocate(surge, 0.0, yaw);
   out.pwm.resize(out.allocation.thrust.size());
   for (std::size_t i = 0; i < out.pwm.size(); ++i) out.pwm[i] = c.calibration[i].PwmFor(out.allocation.thrust[i]);
   return out;

@@ -13,6 +13,7 @@
 //      cruise setting (transit) or a PD on the distance along the heading (station keeping);
 //   4. thrust allocation (thrust_allocation.hpp), then each thrust to a pulse width through the
 //      thruster's calibration table, as the firmware maps numbers to PWM for the Smart Drive drivers.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -102,7 +103,9 @@ struct AutopilotOutput {
   double cross_track = 0;              // [m]
 };
 
-// Copyable value: configuration and memory (PID, filters, mission).
+// Copyable value: a shared, immutable configuration (with the allocator and projection derived from
+// it once) and the firmware's memory (PID, filters, mission), so that copying it with a State each
+// physics step copies only the memory.
 class Autopilot {
  public:
   explicit Autopilot(AutopilotConfig config);
@@ -111,17 +114,22 @@ class Autopilot {
   // Pulse widths for all thrusters off.
   std::vector<double> NeutralPwm() const;
 
-  const AutopilotConfig& config() const { return config_; }
+  const AutopilotConfig& config() const { return fixed_->config; }
   const Mission& mission() const { return mission_; }
-  const ThrustAllocator& allocator() const { return allocator_; }
+  const ThrustAllocator& allocator() const { return fixed_->allocator; }
 
  private:
   void TrackGps(const GpsFix& fix);
 
-  AutopilotConfig config_;
-  ThrustAllocator allocator_;
+  struct Fixed {
+    explicit Fixed(AutopilotConfig c);
+    AutopilotConfig config;
+    ThrustAllocator allocator;
+    LocalTangentPlane plane;
+    PidConfig heading;  // the configured PID, its output limited to what the thrusters give
+  };
+  std::shared_ptr<const Fixed> fixed_;
   Pid heading_pid_;
-  LocalTangentPlane plane_;
   Mission mission_;
   std::optional<double> heading_at_start_, last_heading_;
   std::optional<Eigen::Vector2d> position_;   // latest fix, local plane

@@ -7,6 +7,7 @@
 //
 // Positions are metres north/east of home in the firmware's local tangent plane. Every transition is
 // recorded as an event with the firmware's time, as the boat's telemetry would log it.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ struct MissionEvent {
   std::string what;      // arrived, sampled, timeout, home
 };
 
-// Copyable value.
+// Copyable value: the plan is shared and immutable, the phase and events are its own.
 class Mission {
  public:
   explicit Mission(MissionConfig config);
@@ -52,12 +53,12 @@ class Mission {
   bool holding() const { return phase_ == MissionPhase::kHold || phase_ == MissionPhase::kDone; }
   bool aborted() const { return aborted_; }
   const std::vector<MissionEvent>& events() const { return events_; }
-  const MissionConfig& config() const { return config_; }
+  const MissionConfig& config() const { return *config_; }
 
  private:
   void StartLeg(double t, const Eigen::Vector2d& from, int index, MissionPhase phase);
 
-  MissionConfig config_;
+  std::shared_ptr<const MissionConfig> config_;
   MissionPhase phase_ = MissionPhase::kTransit;
   int index_ = 0;
   bool started_ = false, aborted_ = false;
