@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "vessel_visual.hpp"
+#include "vesselsim/controllers/angles.hpp"
 #include "vesselsim/render/frame_writer.hpp"
 #include "vesselsim/render/image.hpp"
 #include "vesselsim/render/renderer.hpp"
@@ -58,11 +59,12 @@ std::string Overlay(const char* label, double value, int precision, const char* 
 }  // namespace
 
 int RenderFrames(const sim::Model& m, const sim::CsvTable& log, const std::string& dir, const FrameOptions& o) {
-  render::Renderer renderer(o.width, o.height, BuildVesselVisual(m));
+  render::VesselVisual visual = BuildVesselVisual(m);
+  const double length = visual.length;
+  render::Renderer renderer(o.width, o.height, std::move(visual));
   fs::create_directories(dir);
   const int it = log.Find("t_s");
   const double t0 = log.rows.front()[static_cast<std::size_t>(it)], t1 = log.rows.back()[static_cast<std::size_t>(it)];
-  const double length = BuildVesselVisual(m).length;
   render::FrameWriter writer;
   int n = 0;
   for (double t = t0; t <= t1 + 1e-9; t = t0 + (n + 0.0) / o.fps) {
@@ -73,8 +75,7 @@ int RenderFrames(const sim::Model& m, const sim::CsvTable& log, const std::strin
     f.waves = m.waves.get();
     f.t = t;
     if (o.overlay) {
-      double heading = std::fmod(p.yaw, 360.0);
-      if (heading < 0) heading += 360;
+      double heading = controllers::CompassDegrees(p.yaw);
       if (heading >= 359.95) heading = 0;  // shown to 0.1 deg: 359.96 reads 000.0, not 360.0
       f.overlay = {Overlay("time", t, 2, "s", false), Overlay("heave", p.heave, 3, "m"), Overlay("roll", p.roll, 2, "deg"),
                    Overlay("pitch", p.pitch, 2, "deg"), Overlay("heading", heading, 1, "deg", false),

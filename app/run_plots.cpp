@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "vesselsim/controllers/angles.hpp"
 #include "vesselsim/controllers/transfer_function.hpp"
 #include "vesselsim/sim/csv_table.hpp"
 #include "vesselsim/sim/sampling_mission.hpp"
@@ -38,8 +39,7 @@ Series Heading(const sim::CsvTable& log, const std::string& name, const std::str
   Series s = Column(log, name, label, color, style);
   Series out(label, {}, {}, style, s.color);
   for (std::size_t i = 0; i < s.y.size(); ++i) {
-    double h = std::fmod(s.y[i], 360.0);
-    if (h < 0) h += 360;
+    const double h = controllers::CompassDegrees(s.y[i]);
     if (i > 0 && std::abs(h - out.y.back()) > 180) {
       out.x.push_back(s.x[i]);
       out.y.push_back(std::numeric_limits<double>::quiet_NaN());

@@ -28,4 +28,11 @@ std::string Diagnostic::ToString() const {
 InputError::InputError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(Join(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
+std::string FormatNumber(double value, int precision) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << value;
+  return s.str();
+}
+
 }  // namespace vesselsim::sim

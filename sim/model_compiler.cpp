@@ -8,6 +8,7 @@
 
 #include "vesselsim/hydro/hull_shapes.hpp"
 #include "vesselsim/sim/mesh_file.hpp"
+#include "vesselsim/sim/radio_link.hpp"
 #include "vesselsim/sim/model.hpp"
 #include "probe_compiler.hpp"
 #include "propulsion_compiler.hpp"
@@ -20,13 +21,6 @@ using hydro::TriangleMesh;
 
 // Renderer colours of the parametric hulls: off-white PVC pipe, marine plywood.
 const Eigen::Vector3f kPvcColor(0.93f, 0.93f, 0.89f), kPlywoodColor(0.66f, 0.48f, 0.30f);
-
-std::string Fmt(double v, int precision = 4) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
 
 int Segments(double length, double max_edge) { return std::max(1, static_cast<int>(std::ceil(length / max_edge - 1e-9))); }
 
@@ -202,9 +196,9 @@ void ChooseWaveStations(Model& m) {
   if (error > m.wave_model_tolerance_m) {
     double k_max = 0;
     for (const auto& c : sea->components()) k_max = std::max(k_max, c.k);
-    m.warnings.push_back("the sea's shortest waves (" + Fmt(2 * std::numbers::pi / k_max, 3) +
-                         " m) are short for the hull mesh: estimated RMS error " + Fmt(error, 3) +
-                         " m of pressure head, above the tolerance of " + Fmt(m.wave_model_tolerance_m, 3) +
+    m.warnings.push_back("the sea's shortest waves (" + FormatNumber(2 * std::numbers::pi / k_max, 3) +
+                         " m) are short for the hull mesh: estimated RMS error " + FormatNumber(error, 3) +
+                         " m of pressure head, above the tolerance of " + FormatNumber(m.wave_model_tolerance_m, 3) +
                          " m; narrow waves.band or refine the hull mesh");
   }
 }
@@ -235,7 +229,7 @@ std::shared_ptr<const hydro::WaveField> MakeWaveField(const Scenario& s, std::ve
   // Linear (Airy) theory is an expansion in steepness; past 1/20 its error is no longer small, and
   // waves break near 1/7 (Michell 1893).
   if (warnings && steepness > 1.0 / 20) {
-    warnings->push_back("the sea is steep for linear wave theory: steepness H/lambda = " + Fmt(steepness, 3) +
+    warnings->push_back("the sea is steep for linear wave theory: steepness H/lambda = " + FormatNumber(steepness, 3) +
                         " (> 0.05; waves break near 0.14)");
   }
   return std::make_shared<hydro::LinearWaveField>(std::move(components), depth, w.ramp);
@@ -296,12 +290,12 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
   const hydro::MassProperties& mv = geometry.mass_V;
   if (mv.mass <= 0) {
     problems.push_back(AtVessel(v, "vessel.masses", "a vessel with a positive mass (masses, or mass_properties.mass_kg)",
-                                Fmt(mv.mass) + " kg"));
+                                FormatNumber(mv.mass) + " kg"));
   }
   const Eigen::SelfAdjointEigenSolver<Mat3> inertia_check(mv.inertia_cg);
   if (mv.mass > 0 && inertia_check.eigenvalues().minCoeff() <= 0) {
     problems.push_back(AtVessel(v, "vessel.mass_properties", "a positive definite inertia tensor",
-                                "smallest principal moment " + Fmt(inertia_check.eigenvalues().minCoeff()) + " kg m^2"));
+                                "smallest principal moment " + FormatNumber(inertia_check.eigenvalues().minCoeff()) + " kg m^2"));
   }
   m.cg_V = mv.cg;
   CompilePropulsion(m, problems);
@@ -337,14 +331,17 @@ std::shared_ptr<const Model> Compile(const Scenario& s) {
     const double capacity = m.rho * m.equilibrium.hull_volume;
     SourceMark at = v.payload.mass > 0 ? v.payload_mark : v.mark;
     if (v.payload.mass <= 0) at.key_path = "vessel";
-    throw InputError({{at, "a loading the hull can float (at most " + Fmt(capacity) + " kg displaced when fully submerged)",
-                       "a vessel of " + Fmt(mv.mass) + " kg, which sinks", {}}});
+    throw InputError({{at, "a loading the hull can float (at most " + FormatNumber(capacity) + " kg displaced when fully submerged)",
+                       "a vessel of " + FormatNumber(mv.mass) + " kg, which sinks", {}}});
   }
   m.hydrostatics = hydro::AnalyseHydrostatics(m.hull_B, m.equilibrium, m.rho, m.g);
   {
     std::vector<Diagnostic> probe_problems;
     CompileProbes(m, probe_problems);
     if (!probe_problems.empty()) throw InputError(probe_problems);
+  }
+  if (s.radio.enabled) {
+    for (const std::string& w : RadioCapacityWarnings(s.radio)) m.warnings.push_back(w);
   }
 
   m.rigid_body_mass.topLeftCorner<3, 3>() = mv.mass * Mat3::Identity();

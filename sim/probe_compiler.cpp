@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "propulsion_compiler.hpp"
-#include "vesselsim/sim/radio_link.hpp"
 
 namespace vesselsim::sim {
 
@@ -43,9 +42,6 @@ void CompileProbes(Model& m, std::vector<Diagnostic>& problems) {
                             found.str(), "move the point towards the channel centre"});
       }
     }
-  }
-  if (s.radio.enabled) {
-    for (const std::string& w : RadioCapacityWarnings(s.radio)) m.warnings.push_back(w);
   }
 }
 

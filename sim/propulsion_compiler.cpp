@@ -9,13 +9,6 @@ namespace {
 
 constexpr double kRudderFull = 35 * std::numbers::pi / 180;  // conventional hard-over rudder angle
 
-std::string Fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
-
 SourceMark MarkOr(const SourceMark& mark, const std::string& file, const std::string& key) {
   if (!mark.file.empty()) return mark;
   return {file, 0, 0, key};
@@ -46,8 +39,8 @@ std::int64_t StepsPerPeriod(double rate_hz, double dt, const SourceMark& mark, c
   const double steps = 1.0 / (rate_hz * dt);
   if (steps < 1 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
     problems.push_back({mark.key_path.empty() ? SourceMark{mark.file, mark.line, mark.column, key} : mark,
-                        "a rate whose period is a whole multiple of dt_s = " + Fmt(dt) + " s",
-                        Fmt(rate_hz) + " Hz (" + Fmt(steps) + " steps per period)", {}});
+                        "a rate whose period is a whole multiple of dt_s = " + FormatNumber(dt) + " s",
+                        FormatNumber(rate_hz) + " Hz (" + FormatNumber(steps) + " steps per period)", {}});
   }
   return std::max<std::int64_t>(1, std::llround(steps));
 }
@@ -129,7 +122,6 @@ void CompilePropulsion(Model& m, std::vector<Diagnostic>& problems) {
   c->heading.ki = m.heading_gains.ki;
   c->heading.kd = m.heading_gains.kd;
   c->heading.derivative_filter_s = a.derivative_filter;
-  c->heading.output_limit = allocator.MaxYawMoment();
   for (const auto& step : a.heading_steps) c->heading_schedule.push_back({step.t, step.heading});
   c->cruise_surge = a.cruise_surge;
   c->slow_radius = a.slow_radius;

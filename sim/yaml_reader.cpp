@@ -5,14 +5,6 @@
 #include <sstream>
 
 namespace vesselsim::sim {
-namespace {
-std::string FormatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-}  // namespace
-
 bool Range::Contains(double v) const {
   if (min_open ? !(v > min) : !(v >= min)) return false;
   if (max_open ? !(v < max) : !(v <= max)) return false;
@@ -23,11 +15,11 @@ std::string Range::Describe() const {
   const bool has_min = min > -1e299, has_max = max < 1e299;
   if (has_min && !has_max) {
     if (min == 0) return min_open ? "a number > 0" : "a number >= 0";
-    return std::string("a number ") + (min_open ? "> " : ">= ") + FormatNumber(min);
+    return std::string("a number ") + (min_open ? "> " : ">= ") + FormatNumber(min, 6);
   }
-  if (!has_min && has_max) return std::string("a number ") + (max_open ? "< " : "<= ") + FormatNumber(max);
+  if (!has_min && has_max) return std::string("a number ") + (max_open ? "< " : "<= ") + FormatNumber(max, 6);
   if (has_min && has_max) {
-    return "a number in " + std::string(min_open ? "(" : "[") + FormatNumber(min) + ", " + FormatNumber(max) +
+    return "a number in " + std::string(min_open ? "(" : "[") + FormatNumber(min, 6) + ", " + FormatNumber(max, 6) +
            (max_open ? ")" : "]");
   }
   return "a finite number";

@@ -21,4 +21,10 @@ inline double CompassAngle(double a) {
   return a < 0 ? a + 2 * kPi : a;
 }
 
+// The same for a heading in degrees, in [0, 360).
+inline double CompassDegrees(double deg) {
+  deg = std::fmod(deg, 360.0);
+  return deg < 0 ? deg + 360.0 : deg;
+}
+
 }  // namespace vesselsim::controllers

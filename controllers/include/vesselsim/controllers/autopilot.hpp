@@ -74,7 +74,7 @@ struct AutopilotConfig {
   AutopilotMode mode = AutopilotMode::kHeading;
   HeadingSource heading_source = HeadingSource::kCompass;
   RateSource rate_source = RateSource::kGyro;
-  PidConfig heading;                   // error [rad] -> yaw moment [N m]; output_limit filled from the thrusters
+  PidConfig heading;                   // error [rad] -> yaw moment [N m]; output limited to what the thrusters give
   std::vector<HeadingStep> heading_schedule;  // heading mode; before the first step: the heading at start
   double cruise_surge = 0;             // [N] surge force in transit (and throughout heading mode)
   double slow_radius = 8;              // [m] transit slows down linearly inside this distance

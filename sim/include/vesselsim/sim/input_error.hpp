@@ -23,6 +23,9 @@ struct Diagnostic {
   std::string ToString() const;  // file:line:column: key: expected ..., found ... (hint)
 };
 
+// A number as diagnostics and warnings print it: `precision` significant digits, no trailing zeros.
+std::string FormatNumber(double value, int precision = 4);
+
 class InputError : public std::runtime_error {
  public:
   explicit InputError(std::vector<Diagnostic> diagnostics);
