@@ -28,9 +28,11 @@ struct LogPose {
   double heave = 0, roll = 0, pitch = 0, yaw = 0, speed = 0;  // m, deg, deg, deg, m/s
 };
 
-LogPose PoseAt(const sim::CsvTable& log, double t) {
+// `row`: where the search starts, and where it ends (frames come in time order, so each search
+// picks up where the last one stopped instead of rescanning the log from the top).
+LogPose PoseAt(const sim::CsvTable& log, double t, std::size_t& row) {
   const int it = log.Find("t_s");
-  std::size_t i = 0;
+  std::size_t& i = row;
   while (i + 2 < log.rows.size() && log.rows[i + 1][static_cast<std::size_t>(it)] <= t) ++i;
   const auto& a = log.rows[i];
   const auto& b = log.rows[std::min(i + 1, log.rows.size() - 1)];
@@ -67,8 +69,9 @@ int RenderFrames(const sim::Model& m, const sim::CsvTable& log, const std::strin
   const double t0 = log.rows.front()[static_cast<std::size_t>(it)], t1 = log.rows.back()[static_cast<std::size_t>(it)];
   render::FrameWriter writer;
   int n = 0;
+  std::size_t row = 0;
   for (double t = t0; t <= t1 + 1e-9; t = t0 + (n + 0.0) / o.fps) {
-    const LogPose p = PoseAt(log, t);
+    const LogPose p = PoseAt(log, t, row);
     render::Frame f;
     f.camera = *render::PresetCamera(o.camera, p.pose, length);
     f.pose = p.pose;

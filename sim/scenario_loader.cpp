@@ -312,7 +312,7 @@ double ReadRate(YamlReader& r, double fallback, SourceMark& mark) {
 SensorsSpec ReadSensors(YamlReader& r) {
   SensorsSpec s;
   if (auto g = r.Map("gps")) {
-    s.gps.enabled = g->Choice("enabled", {"true", "false"}, "true") == "true";
+    s.gps.enabled = g->Boolean("enabled", true);
     s.gps.rate = ReadRate(*g, s.gps.rate, s.gps.rate_mark);
     s.gps.noise = g->Number("noise_m", Range::NonNegative(100), s.gps.noise);
     s.gps.correlation_time = g->Number("correlation_time_s", Range::NonNegative(1e5), s.gps.correlation_time);
@@ -320,7 +320,7 @@ SensorsSpec ReadSensors(YamlReader& r) {
     g->Finish();
   }
   if (auto c = r.Map("compass")) {
-    s.compass.enabled = c->Choice("enabled", {"true", "false"}, "true") == "true";
+    s.compass.enabled = c->Boolean("enabled", true);
     s.compass.rate = ReadRate(*c, s.compass.rate, s.compass.rate_mark);
     s.compass.noise = c->Number("noise_deg", Range::NonNegative(90), s.compass.noise / kDeg) * kDeg;
     s.compass.bias = c->Number("bias_deg", Range::Between(-180, 180), 0.0) * kDeg;
@@ -328,7 +328,7 @@ SensorsSpec ReadSensors(YamlReader& r) {
     c->Finish();
   }
   if (auto i = r.Map("imu")) {
-    s.imu.enabled = i->Choice("enabled", {"true", "false"}, "true") == "true";
+    s.imu.enabled = i->Boolean("enabled", true);
     s.imu.rate = ReadRate(*i, s.imu.rate, s.imu.rate_mark);
     s.imu.gyro_noise = i->Number("gyro_noise_deg_s", Range::NonNegative(100), s.imu.gyro_noise / kDeg) * kDeg;
     s.imu.gyro_bias = i->Number("gyro_bias_deg_s", Range::Between(-100, 100), 0.0) * kDeg;
@@ -390,7 +390,7 @@ AutopilotSpec ReadAutopilot(YamlReader& r, const VesselSpec& vessel, const Origi
     a.acceptance_radius = m->Number("acceptance_radius_m", Range::Positive(1e4), a.acceptance_radius);
     a.leg_timeout = m->Number("leg_timeout_s", Range::Positive(1e7), a.leg_timeout);
     a.max_range = m->Number("max_range_m", Range::Positive(1e6), a.max_range);
-    a.return_home = m->Choice("return_home", {"true", "false"}, "true") == "true";
+    a.return_home = m->Boolean("return_home", true);
     a.sample_average = m->Number("sample_average_s", Range::Positive(3600), a.sample_average);
     const controllers::LocalTangentPlane plane(origin.latitude, origin.longitude);
     for (auto& w : m->MapList("waypoints")) {
@@ -724,7 +724,7 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
   if (auto a = top.Map("autopilot")) s.autopilot = ReadAutopilot(*a, s.vessel, s.environment.origin);
   if (auto r = top.Map("radio")) {
     RadioSpec& radio = s.radio;
-    radio.enabled = r->Choice("enabled", {"true", "false"}, "true") == "true";
+    radio.enabled = r->Boolean("enabled", true);
     radio.baud = r->Number("baud", Range::Between(300, 1e7), radio.baud);
     radio.sample_bytes = r->Integer("sample_bytes", 8, 100000, radio.sample_bytes);
     radio.telemetry_bytes = r->Integer("telemetry_bytes", 8, 100000, radio.telemetry_bytes);
@@ -745,18 +745,18 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
     r->Finish();
   }
   if (auto n = top.Map("nmea")) {
-    s.nmea.enabled = n->Choice("enabled", {"true", "false"}, "true") == "true";
+    s.nmea.enabled = n->Boolean("enabled", true);
     s.nmea.start_utc = n->Text("start_utc", s.nmea.start_utc);
     n->Finish();
   }
   if (auto r = top.Map("render")) {
-    s.render.frames = r->Choice("frames", {"true", "false"}, "true") == "true";
+    s.render.frames = r->Boolean("frames", true);
     s.render.camera_mark = r->MarkOf("camera");
     s.render.camera = r->Text("camera", s.render.camera);
     s.render.width = r->Integer("width_px", 16, 8192, s.render.width);
     s.render.height = r->Integer("height_px", 16, 8192, s.render.height);
     s.render.fps = r->Number("fps", {0, 120, true, false}, s.render.fps);
-    s.render.video = r->Choice("video", {"true", "false"}, "true") == "true";
+    s.render.video = r->Boolean("video", true);
     r->Finish();
   }
   top.Finish();

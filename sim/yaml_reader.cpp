@@ -223,6 +223,10 @@ std::vector<std::string> YamlReader::TextList(const std::string& key) {
   return out;
 }
 
+bool YamlReader::Boolean(const std::string& key, bool fallback) {
+  return Choice(key, {"true", "false"}, fallback ? "true" : "false") == "true";
+}
+
 Eigen::Vector3d YamlReader::Vector3(const std::string& key, const Range& range, const Eigen::Vector3d& fallback) {
   const bool present = Has(key);
   const auto list = NumberList(key, range, {fallback.x(), fallback.y(), fallback.z()});

@@ -61,6 +61,7 @@ class YamlReader {
   int Integer(const std::string& key, int lo, int hi, int fallback);
   std::string Text(const std::string& key, const std::string& fallback);
   std::string Choice(const std::string& key, const std::vector<std::string>& options, const std::string& fallback);
+  bool Boolean(const std::string& key, bool fallback);  // true or false
   std::vector<std::string> TextList(const std::string& key);      // absent -> empty
   Eigen::Vector3d Vector3(const std::string& key, const Range& range, const Eigen::Vector3d& fallback);
   std::vector<double> NumberList(const std::string& key, const Range& range, const std::vector<double>& fallback);
