@@ -29,6 +29,7 @@ vesselsim_test_suite(vesselsim_hydro_tests unit
   hydro/water_quality_test.cpp
   hydro/panel_mesh_test.cpp
   hydro/panel_method_test.cpp
+  hydro/panel_method_cylinder_test.cpp
   hydro/finite_depth_green_function_test.cpp
   hydro/radiation_memory_test.cpp
   hydro/hydrostatic_stiffness_test.cpp

@@ -212,17 +212,20 @@ TEST(PanelMethod, ThinDiscAtTheSurfaceHeavesWithFourThirdsRhoACubed) {
 class PanelHemisphereWaves : public ::testing::Test {
  protected:
   static constexpr int kDirections = 16;
+  // Hulme 1982, table 2 (surge) and table 1 (heave) at the same K a: A / (rho V), B / (rho V w).
   struct Case {
-    double ka, A11, B11;  // Hulme 1982, table 2 (surge): A / (rho V), B / (rho V w)
+    double ka, A11, B11, A33, B33;
   };
-  static inline const Case kHulmeSurge[] = {{0.2, 0.5515, 0.0082}, {0.5, 0.6439, 0.0987}, {1.0, 0.5740, 0.3535},
-                                            {1.2, 0.4860, 0.3978}};
+  static inline const Case kHulme[] = {{0.2, 0.5515, 0.0082, 0.7938, 0.2793},
+                                       {0.5, 0.6439, 0.0987, 0.5861, 0.3391},
+                                       {1.0, 0.5740, 0.3535, 0.4284, 0.2484},
+                                       {1.2, 0.4860, 0.3978, 0.4047, 0.2096}};
   static void SetUpTestSuite() {
     mesh_ = new PanelMesh(Hemisphere(8));
     FrequencyDomainOptions o;
     for (int d = 0; d < kDirections; ++d) o.wave_direction.push_back(2 * kPi * d / kDirections);
     solutions_ = new std::vector<FrequencySolution>;
-    for (const Case& c : kHulmeSurge) solutions_->push_back(SolveFrequency(*mesh_, std::sqrt(c.ka * kG), o));
+    for (const Case& c : kHulme) solutions_->push_back(SolveFrequency(*mesh_, std::sqrt(c.ka * kG), o));
   }
   static void TearDownTestSuite() {
     delete mesh_;
@@ -239,9 +242,26 @@ TEST_F(PanelHemisphereWaves, SurgeAddedMassAndDampingMatchHulme1982) {
   // discretisation excess as A_inf above).
   for (std::size_t i = 0; i < solutions_->size(); ++i) {
     const auto& s = (*solutions_)[i];
-    const auto& c = kHulmeSurge[i];
+    const auto& c = kHulme[i];
     EXPECT_NEAR(s.added_mass(0, 0) / (kRho * kVolume), c.A11, 0.05 * c.A11) << "ka " << c.ka;
     EXPECT_NEAR(s.radiation_damping(0, 0) / (kRho * kVolume * s.omega), c.B11, 0.05 * c.B11) << "ka " << c.ka;
+  }
+}
+
+TEST_F(PanelHemisphereWaves, HeaveAddedMassAndDampingMatchHulme1982) {
+  // Hulme 1982, J. Fluid Mech. 121, table 1 (heave), over K a = 0.2-1.2: the rise of the added mass from
+  // its infinite-frequency 0.5 and the damping peak near K a = 0.5. 483 panels: added mass within 4 %
+  // (measured 1.6-2.4 % high, the flat panels' excess volume seen in A_inf above), damping within 3 %
+  // (measured 0.0-1.0 %).
+  std::printf("    K a   A33/(rho V)  Hulme    B33/(rho V w)  Hulme\n");
+  for (std::size_t i = 0; i < solutions_->size(); ++i) {
+    const auto& s = (*solutions_)[i];
+    const auto& c = kHulme[i];
+    const double a33 = s.added_mass(2, 2) / (kRho * kVolume);
+    const double b33 = s.radiation_damping(2, 2) / (kRho * kVolume * s.omega);
+    std::printf("    %.1f   %.4f       %.4f   %.4f         %.4f\n", c.ka, a33, c.A33, b33, c.B33);
+    EXPECT_NEAR(a33, c.A33, 0.04 * c.A33) << "ka " << c.ka;
+    EXPECT_NEAR(b33, c.B33, 0.03 * c.B33) << "ka " << c.ka;
   }
 }
 
