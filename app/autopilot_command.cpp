@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -34,7 +36,11 @@ ctl::PidGains ReadGains(const AutopilotArgs& a, const ctl::TransferFunction& pla
     if (wz.size() != 2 || !(wz[0] > 0) || !(wz[1] > 0)) {
       throw CommandLineError("--design", "wn,zeta with wn > 0 rad/s and zeta > 0", "'" + a.design + "'");
     }
-    return ctl::DesignHeadingPid(plant, wz[0], wz[1]);
+    const ctl::PidGains g = ctl::DesignHeadingPid(plant, wz[0], wz[1]);
+    if (!std::isfinite(g.kp) || !std::isfinite(g.ki) || !std::isfinite(g.kd)) {
+      throw CommandLineError("--design", "wn,zeta that give finite gains", "'" + a.design + "'");
+    }
+    return g;
   }
   if (!a.kp || !a.ki || !a.kd) throw CommandLineError("--kp/--ki/--kd", "all three gains, or --design wn,zeta", "fewer");
   for (double g : {*a.kp, *a.ki, *a.kd}) {
@@ -59,6 +65,8 @@ void PrintAnalysis(const AutopilotArgs& a, const record::HeadingLoopAnalysis& l,
   if (l.step) {
     out << "  step: rise " << l.step->rise_time_s << " s, overshoot " << l.step->overshoot_pct << " %, settling (2 %) "
         << l.step->settling_time_s << " s\n";
+  } else if (l.step_too_stiff) {
+    out << "  step: not simulated (the closed-loop poles span too many decades for a step response)\n";
   }
   const ctl::Margins& mg = l.margins;
   out << "  gain margin " << (mg.gain_margin_db ? std::to_string(*mg.gain_margin_db) + " dB" : "none") << ", phase margin "
@@ -84,9 +92,30 @@ void AddAutopilotCommand(CLI::App& app, Command& selected) {
   SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream&) { return DoAutopilotAnalyze(*a, out); });
 }
 
+// The analysis, refused where double precision cannot carry it (a result of zeros or NaN printed as
+// if it were one is worse than none): poles whose backward error shows the loop polynomial's
+// coefficients span too many decades, or coefficients out of range altogether.
+record::HeadingLoopAnalysis AnalyseOrRefuse(const AutopilotArgs& a, const ctl::TransferFunction& plant) {
+  const ctl::PidGains gains = ReadGains(a, plant);
+  const std::string flags = a.design.empty() ? "--kp/--ki/--kd" : "--design";
+  const std::string expected = "gains and a plant whose closed-loop poles double precision can place";
+  try {
+    record::HeadingLoopAnalysis l = record::AnalyseHeadingLoop(plant, gains);
+    constexpr double kMaxBackwardError = 1e-8;
+    if (!(l.pole_backward_error <= kMaxBackwardError)) {
+      std::string found = "closed-loop poles with a relative residual of ";
+      found.append(std::to_string(l.pole_backward_error)).append(" (the loop's coefficients span too many decades)");
+      throw CommandLineError(flags, expected, found);
+    }
+    return l;
+  } catch (const std::domain_error& e) {
+    throw CommandLineError(flags, expected, e.what());
+  }
+}
+
 int DoAutopilotAnalyze(const AutopilotArgs& a, std::ostream& out) {
   const ctl::TransferFunction plant = ReadPlant(a);
-  const record::HeadingLoopAnalysis l = record::AnalyseHeadingLoop(plant, ReadGains(a, plant));
+  const record::HeadingLoopAnalysis l = AnalyseOrRefuse(a, plant);
   std::vector<std::string> plot_files;
   if (!a.plots_dir.empty()) plot_files = pictures::WriteAutopilotPlots(plant, l.gains, a.plots_dir);
   if (a.json) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 #include "vesselsim/base/units.hpp"
@@ -40,19 +41,43 @@ Complex Evaluate(const Polynomial& p, Complex s) {
 }
 
 std::vector<Complex> Roots(const Polynomial& poly) {
-  const Polynomial p = Trim(poly);
+  Polynomial p = Trim(poly);
+  // Trailing zero coefficients are exact roots at 0 (a pure integrator in a loop): taken out before the
+  // eigen solve, which would place them at round-off from 0 instead.
+  std::size_t zeros = 0;
+  while (p.size() > 1 && p.back() == 0.0) {
+    p.pop_back();
+    ++zeros;
+  }
   const int n = static_cast<int>(p.size()) - 1;
-  if (n < 1) return {};
+  if (n < 1) return std::vector<Complex>(zeros, Complex(0, 0));
   Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n, n);
   for (int j = 0; j < n; ++j) companion(0, j) = -p[static_cast<std::size_t>(j + 1)] / p[0];
   for (int i = 1; i < n; ++i) companion(i, i - 1) = 1.0;
+  if (!companion.allFinite()) throw std::domain_error("polynomial coefficients out of double range");
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(companion, false);
+  if (solver.info() != Eigen::Success) throw std::domain_error("the companion matrix's eigenvalues did not converge");
   std::vector<Complex> roots;
   for (int i = 0; i < n; ++i) roots.push_back(solver.eigenvalues()[i]);
+  roots.insert(roots.end(), zeros, Complex(0, 0));
   std::sort(roots.begin(), roots.end(), [](Complex a, Complex b) {
     return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
   });
   return roots;
+}
+
+double RootBackwardError(const Polynomial& poly, const std::vector<Complex>& roots) {
+  const Polynomial p = Trim(poly);
+  double worst = 0;
+  for (const Complex& r : roots) {
+    double scale = 0;
+    for (double c : p) scale = scale * std::abs(r) + std::abs(c);  // Horner on |p_i|, |r|
+    const double residual = std::abs(Evaluate(p, r));
+    if (residual == 0) continue;  // exact, as a root at 0 of a polynomial without a constant term
+    const double error = residual / scale;
+    worst = std::max(worst, std::isfinite(error) ? error : 1.0);
+  }
+  return worst;
 }
 
 bool TransferFunction::Stable() const {

@@ -36,19 +36,33 @@ double DecayColumnToSi(const std::string& column) {
 ctl::TransferFunction PaperYawRatePlant() { return {{1.9103, 5.799}, {0.3037, 0.7488, -1}}; }
 
 HeadingLoopAnalysis AnalyseHeadingLoop(const ctl::TransferFunction& plant, const ctl::PidGains& gains) {
-  HeadingLoopAnalysis l{gains, plant.Poles(), {}, plant.Stable(), false, std::nullopt, {}};
+  HeadingLoopAnalysis l;
+  l.gains = gains;
+  l.plant_poles = plant.Poles();
+  l.plant_stable = plant.Stable();
   const ctl::TransferFunction open = ctl::HeadingOpenLoop(plant, gains);
   const ctl::TransferFunction closed = ctl::UnityFeedback(open);
   l.closed_poles = closed.Poles();
+  l.pole_backward_error = ctl::RootBackwardError(closed.den, l.closed_poles);
   l.stable = closed.Stable();
   if (l.stable) {
-    // Twelve time constants of the slowest closed-loop pole (at most 10 minutes) hold the settling.
-    double slowest = 1e300;
-    for (const auto& p : l.closed_poles) slowest = std::min(slowest, -p.real());
+    // Twelve time constants of the slowest closed-loop pole (at most 10 minutes) hold the settling; RK4
+    // needs |p| dt below 2.78 for the fastest pole |p|. A loop too stiff for both within kMaxSteps (gains
+    // of 1e6 put a pole at 6e5 rad/s beside one at 0.1) gets no step metrics rather than wrong ones.
+    constexpr double kMaxSteps = 2e6;
+    double slowest = 1e300, fastest = 0;
+    for (const auto& p : l.closed_poles) {
+      slowest = std::min(slowest, -p.real());
+      fastest = std::max(fastest, std::abs(p));
+    }
     const double horizon = std::min(600.0, 12.0 / slowest);
-    std::vector<double> t, y;
-    ctl::StepResponse(closed, horizon, horizon / 60000, t, y);
-    l.step = ctl::Metrics(t, y);
+    const double dt = std::min(horizon / 60000, 1.0 / fastest);
+    l.step_too_stiff = horizon / dt > kMaxSteps;
+    if (!l.step_too_stiff) {
+      std::vector<double> t, y;
+      ctl::StepResponse(closed, horizon, dt, t, y);
+      l.step = ctl::Metrics(t, y);
+    }
   }
   l.margins = ctl::StabilityMargins(open);
   return l;

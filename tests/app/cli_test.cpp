@@ -202,6 +202,30 @@ TEST(Cli, AutopilotAnalyzeKeepsItsContract) {
   EXPECT_EQ(Cli({"autopilot", "analyze", "--design", "2", "--num", "1,x"}).code, 2);
 }
 
+TEST(Cli, AutopilotAnalyzeRefusesLoopsDoublePrecisionCannotCarry) {
+  // Gains of 1e300 once printed closed-loop poles of exactly 0 (the small ones lost to a polynomial
+  // spanning 300 decades) and --design 1e300,0.7 printed NaN gains and poles: both exit 2 now, naming
+  // the flags. Gains of 1e6 are analysed (their poles are placed to round-off), but their step is
+  // not simulated: its poles run from 0.1 to 6e5 rad/s.
+  for (const std::vector<std::string>& gains :
+       {std::vector<std::string>{"--kp", "1e300", "--ki", "1", "--kd", "1"}, {"--kp", "2", "--ki", "0.2", "--kd", "1e18"}}) {
+    std::vector<std::string> args{"autopilot", "analyze"};
+    args.insert(args.end(), gains.begin(), gains.end());
+    const Result r = Cli(args);
+    EXPECT_EQ(r.code, 2) << gains[1] << gains[5];
+    EXPECT_NE(r.err.find("--kp/--ki/--kd"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  }
+  const Result design = Cli({"autopilot", "analyze", "--design", "1e300,0.7"});
+  EXPECT_EQ(design.code, 2);
+  EXPECT_NE(design.err.find("--design"), std::string::npos) << design.err;
+  const Result stiff = Cli({"autopilot", "analyze", "--kp", "1e6", "--ki", "1e5", "--kd", "1e5", "--json"});
+  ASSERT_EQ(stiff.code, 0) << stiff.err;
+  const nlohmann::json j = nlohmann::json::parse(stiff.out);
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_TRUE(j["step"].is_null());
+}
+
 TEST(Cli, UsageErrorsExitWith2) {
   EXPECT_EQ(Cli({}).code, 2);
   EXPECT_EQ(Cli({"run"}).code, 2);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/controllers/transfer_function.hpp"
@@ -18,6 +19,19 @@ TEST(TransferFunction, RootsOfKnownPolynomials) {
   EXPECT_NEAR(r[1].real(), -2, 1e-12);
   const auto c = Roots({1, 2, 5});  // -1 +- 2i
   EXPECT_NEAR(std::abs(c[0] - Complex(-1, 2)), 0, 1e-12);
+}
+
+TEST(TransferFunction, RootsRefuseWhatDoublesCannotHoldAndTheBackwardErrorShowsLostRoots) {
+  // Well-scaled roots are placed to round-off: backward error near machine epsilon.
+  EXPECT_LT(RootBackwardError({1, 3, 2}, Roots({1, 3, 2})), 1e-14);
+  EXPECT_LT(RootBackwardError({2, 1.25, 1.5, 0}, Roots({2, 1.25, 1.5, 0})), 1e-14);  // a root at exactly 0
+  // (s + 1)(s + 1e-200 ...) written with a leading 1e-300: the ratios overflow, so no roots at all
+  // (once the eigen solver read NaN here and returned uninitialised values).
+  EXPECT_THROW(Roots({1e-300, 1e10, 1}), std::domain_error);
+  EXPECT_THROW(Roots({1, std::nan(""), 1}), std::domain_error);
+  // s^2 + 1e200 s + 1 has a root near -1e-200 that the companion matrix rounds to 0: |p(0)| = 1 against
+  // a scale of 1, a backward error of 1, which AnalyseHeadingLoop's callers refuse.
+  EXPECT_GT(RootBackwardError({1, 1e200, 1}, Roots({1, 1e200, 1})), 0.5);
 }
 
 TEST(TransferFunction, PapersNomotoModelIsOpenLoopUnstable) {

@@ -14,8 +14,14 @@ using Complex = std::complex<double>;
 Polynomial Multiply(const Polynomial& a, const Polynomial& b);
 Polynomial Add(const Polynomial& a, const Polynomial& b);
 Complex Evaluate(const Polynomial& p, Complex s);
-// Roots from the eigenvalues of the companion matrix (leading zeros are dropped).
+// Roots from the eigenvalues of the companion matrix (leading zeros are dropped). Throws
+// std::domain_error when a coefficient, or a ratio of one to the leading one, is not finite, or the
+// eigenvalue iteration does not converge: no root list is better than a made-up one.
 std::vector<Complex> Roots(const Polynomial& p);
+// The largest backward error of `roots` as roots of p: max over r of |p(r)| / sum |p_i| |r|^(n-i),
+// about 1e-15 for roots placed as well as double precision can; near 1 when the coefficients span so
+// many decades that the small roots are lost (a PID gain of 1e300 on the paper's plant).
+double RootBackwardError(const Polynomial& p, const std::vector<Complex>& roots);
 
 // Copyable value.
 struct TransferFunction {

@@ -29,8 +29,10 @@ struct HeadingLoopAnalysis {
   controllers::PidGains gains;
   std::vector<controllers::Complex> plant_poles, closed_poles;
   bool plant_stable = false, stable = false;
-  std::optional<controllers::StepMetrics> step;  // of the closed loop, when it is stable
+  std::optional<controllers::StepMetrics> step;  // of the closed loop, when it is stable and not too stiff
+  bool step_too_stiff = false;                   // stable, but its poles span too much to simulate the step
   controllers::Margins margins;                  // of the open loop
+  double pole_backward_error = 0;  // controllers::RootBackwardError of closed_poles
 };
 // The PID heading loop on yaw-rate plant `plant`, psi = r / s, in negative feedback on the heading.
 HeadingLoopAnalysis AnalyseHeadingLoop(const controllers::TransferFunction& plant, const controllers::PidGains& gains);
