@@ -22,9 +22,7 @@ int DoValidate(const ValidateArgs& a, std::ostream& out) {
   const auto model = sim::Compile(scenario);
   out << a.scenario << ": valid (" << model->run.name << ", " << model->hull_B.TriangleCount() << " hull triangles)\n";
   PrintHydrostatics(*model, out);
-  if (model->hydrostatics.gm_transverse_m <= 0 || model->hydrostatics.gm_longitudinal_m <= 0) {
-    out << "  warning: negative metacentric height: the vessel is unstable upright and will capsize\n";
-  }
+  for (const std::string& w : model->warnings) out << "  warning: " << w << "\n";
   return kOk;
 }
 

@@ -378,6 +378,15 @@ void CompileHydrostatics(const scenario::VesselSpec& v, Model& m) {
           "a vessel of " + scenario::FormatNumber(m.mass.mass) + " kg, which sinks", {}}});
   }
   m.hydrostatics = hydro::AnalyseHydrostatics(m.hull_B, m.equilibrium, m.rho, m.g);
+  // A loading that floats but cannot stand upright is a scenario worth running (a capsize study), so it is
+  // a warning, in every command's output and the run's summary, not an input error.
+  if (m.hydrostatics.gm_transverse_m <= 0 || m.hydrostatics.gm_longitudinal_m <= 0) {
+    std::string w = "negative metacentric height (GM transverse ";
+    w.append(scenario::FormatNumber(m.hydrostatics.gm_transverse_m, 3)).append(" m, longitudinal ");
+    w.append(scenario::FormatNumber(m.hydrostatics.gm_longitudinal_m, 3));
+    w.append(" m): the vessel is unstable upright and will capsize");
+    m.warnings.push_back(w);
+  }
 }
 
 // M_RB, M_A (CompileHydrodynamics' with the vessel's own diagonal over it), their inverse and the

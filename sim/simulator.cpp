@@ -150,6 +150,17 @@ StepForces Simulator::Step(State& state) {
     state.reason = "non-finite state at t = " + std::to_string(next.t) + " s";
     return forces;
   }
+  // No small surface vehicle, capsizing or sinking, moves at 100 m/s or turns at 100 rad/s: past them the
+  // integration has blown up (a step too long for the stiffness, a mass matrix near singular), whatever
+  // the attitude or depth it happens to have reached, so a blow-up is never reported as capsized or sank.
+  constexpr double kMaxSpeed = 100.0, kMaxTurnRate = 100.0;  // [m/s], [rad/s]
+  if (next.v_NB_N.norm() > kMaxSpeed || next.w_NB_N.norm() > kMaxTurnRate) {
+    failed();
+    state.status = RunStatus::kDiverged;
+    state.reason = "diverged at t = " + std::to_string(next.t) + " s (speed " + std::to_string(next.v_NB_N.norm()) +
+                   " m/s, turn rate " + std::to_string(next.w_NB_N.norm()) + " rad/s: the integration blew up)";
+    return forces;
+  }
   const Mat3 Rn = next.q_NB.toRotationMatrix();
   if (Rn(2, 2) <= 0) {  // body z no longer points below the horizon: heel or trim past 90 degrees
     failed();

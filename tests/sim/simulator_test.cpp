@@ -104,6 +104,26 @@ TEST(Simulator, AnUnstableLoadingEndsTheRunAsCapsized) {
   EXPECT_EQ(r.final_state.status, RunStatus::kCapsized);
   EXPECT_EQ(r.summary["status"], "capsized");
   EXPECT_LT(r.final_state.t, 30.0);
+  // The loading is a warning of the run itself (its output and summary.json), not only of validate.
+  ASSERT_TRUE(r.summary.contains("warnings"));
+  EXPECT_NE(r.summary["warnings"].dump().find("negative metacentric height"), std::string::npos);
+}
+
+TEST(Simulator, ABlowUpIsReportedAsDivergedNeverAsCapsizedOrSank) {
+  // A box with 0.05 kg m^2 of roll inertia and no roll added mass at dt = 0.02 s: roll stiffness
+  // ~1300 N m/rad gives w = 160 rad/s, w dt = 3.2 > 2, past the stability limit of the semi-implicit
+  // step, so the roll grows eightfold a step. It used to end as whatever attitude or depth the blow-up
+  // reached first (capsized here); it is a numerical failure and must say so.
+  std::string yaml = BoxScenario("{roll_deg: 2}", 0.02, 10);
+  yaml.replace(yaml.find("inertia_kgm2: [40.0,"), 20, "inertia_kgm2: [0.05,");
+  yaml.replace(yaml.find("roll_kgm2: 10.0"), 15, "roll_kgm2: 0.0");
+  yaml.replace(yaml.find("log_rate_hz: 100"), 16, "log_rate_hz: 50");
+  const auto model = CompileText(yaml);
+  const record::RunResult r = record::Run(model);
+  EXPECT_EQ(r.final_state.status, RunStatus::kDiverged) << r.final_state.reason;
+  EXPECT_EQ(r.summary["status"], "diverged");
+  EXPECT_NE(r.final_state.reason.find("blew up"), std::string::npos) << r.final_state.reason;
+  EXPECT_LT(r.final_state.t, 2.0);
 }
 
 }  // namespace
