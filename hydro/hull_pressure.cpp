@@ -399,9 +399,11 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Po
   {
     // A group wholly below the depth where the short waves have died away takes one expansion.
     ++stats.wave_expansions;
-    const auto [depth, head] = exact_at(g.centre);
+    // The pair is captured whole: clang before 16 cannot capture structured bindings in a lambda.
+    const auto at = exact_at(g.centre);
+    const auto& depth = at.first;
     if (depth.At(g.centre) - depth.gradient.cwiseAbs().dot(g.half) >= deep_group_depth_) {
-      IntegrateGroup<false>(g, [&](const Vec3&, int) { return std::pair{depth, head}; }, sum, unused, stats);
+      IntegrateGroup<false>(g, [&](const Vec3&, int) { return at; }, sum, unused, stats);
       return;
     }
   }
@@ -412,11 +414,11 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Po
       continue;
     }
     ++stats.wave_expansions;
-    const auto [depth, head] = exact_at(c.centre);
+    const auto at = exact_at(c.centre);
     Cluster single = c;  // a group of one cluster: the same classification and integration
     single.begin = ci;
     single.end = ci + 1;
-    IntegrateGroup<false>(single, [&](const Vec3&, int) { return std::pair{depth, head}; }, sum, unused, stats);
+    IntegrateGroup<false>(single, [&](const Vec3&, int) { return at; }, sum, unused, stats);
   }
 }
 
