@@ -234,6 +234,14 @@ std::shared_ptr<const hydro::WaveField> MakeWaveField(const scenario::Scenario& 
     warnings->push_back("the sea is steep for linear wave theory: steepness H/lambda = " + scenario::FormatNumber(steepness, 3) +
                         " (> 0.05; waves break near 0.14)");
   }
+  // The sea is ramped in over w.ramp seconds (from rest, so no start-up transient): a run that ends
+  // before it has built up has never met the sea its scenario names.
+  if (warnings && s.simulation.duration < w.ramp) {
+    std::string note = "the run (";
+    note.append(scenario::FormatNumber(s.simulation.duration)).append(" s) ends before the waves' ramp (");
+    note.append(scenario::FormatNumber(w.ramp)).append(" s, environment.waves.ramp_s): the sea has not built up");
+    warnings->push_back(note);
+  }
   return std::make_shared<hydro::LinearWaveField>(std::move(components), depth, w.ramp);
 }
 

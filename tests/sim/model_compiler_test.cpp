@@ -84,6 +84,19 @@ std::string MeshBoxScenario(const std::string& file) {
          "initial: {heave_m: 0.01}\n";
 }
 
+TEST(ModelCompiler, ARunShorterThanTheWaveRampIsWarnedOf) {
+  // The sea is ramped in over ramp_s (10 s here): a 5 s run never meets the sea it names.
+  std::string yaml = BoxScenario("{}", 0.002, 5);
+  yaml.insert(yaml.find("simulation:"),
+              "environment:\n  waves: {type: regular, height_m: 0.05, period_s: 3.0, direction_deg: 0, ramp_s: 10}\n");
+  const auto short_run = CompileText(yaml);
+  bool warned = false;
+  for (const auto& w : short_run->warnings) warned |= w.find("has not built up") != std::string::npos;
+  EXPECT_TRUE(warned);
+  yaml.replace(yaml.find("duration_s: 5"), 13, "duration_s: 20");
+  for (const auto& w : CompileText(yaml)->warnings) EXPECT_EQ(w.find("has not built up"), std::string::npos) << w;
+}
+
 TEST(ModelCompiler, MeshFileHullMatchesTheParametricBox) {
   const auto mesh = CompileText(MeshBoxScenario(testing::SourcePath("assets/meshes/reference_box.obj")));
   const auto box = CompileText(testing::BoxScenario("{heave_m: 0.01}"));
