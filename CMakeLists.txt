@@ -14,6 +14,7 @@ option(VESSELSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VESSELSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(VESSELSIM_BUILD_PYTHON "Build the Python module (python/, pybind11)" ON)
 option(VESSELSIM_WERROR "Treat warnings as errors (CI)" OFF)
+option(VESSELSIM_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; see tools/fuzz.sh)" OFF)
 
 add_library(vesselsim_warnings INTERFACE)
 target_compile_options(vesselsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -24,6 +25,15 @@ endif()
 if(VESSELSIM_SANITIZE)
   target_compile_options(vesselsim_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
+  target_link_options(vesselsim_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(VESSELSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VESSELSIM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every room instrumented for the fuzzer's coverage and for ASan/UBSan, so a finding is a crash.
+  target_compile_options(vesselsim_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(vesselsim_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -55,6 +65,9 @@ add_subdirectory(experiments)
 add_subdirectory(render)
 add_subdirectory(pictures)
 add_subdirectory(app)
+if(VESSELSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(VESSELSIM_BUILD_TESTS)
   enable_testing()
