@@ -9,12 +9,24 @@ function(vesselsim_test_suite name label)
   target_compile_definitions(${name} PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The panel method's cache (sim/panel_coefficients.hpp) in the build tree, never the user's.
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "VESSELSIM_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache"
-                       DISCOVERY_TIMEOUT 60)
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 vesselsim_test_suite(vesselsim_base_tests unit
   base/work_pool_test.cpp)
 target_link_libraries(vesselsim_base_tests PRIVATE vesselsim_base Threads::Threads)
+
+# The board: a GTEST_SKIP (no AVR toolchain) is reported by ctest as skipped, never as passed.
+vesselsim_test_suite(vesselsim_board_tests unit
+  board/hmc5883l_test.cpp
+  board/servo_pulse_decoder_test.cpp
+  board/uart_schedule_test.cpp
+  board/avr_board_test.cpp)
+target_link_libraries(vesselsim_board_tests PRIVATE vesselsim_board)
+target_compile_definitions(vesselsim_board_tests PRIVATE VESSELSIM_FIRMWARE_ELF="${VESSELSIM_FIRMWARE_ELF}")
+if(TARGET vesselsim_firmware)
+  add_dependencies(vesselsim_board_tests vesselsim_firmware)
+endif()
 
 vesselsim_test_suite(vesselsim_hydro_tests unit
   hydro/triangle_mesh_test.cpp

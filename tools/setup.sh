@@ -10,7 +10,8 @@ packages=(build-essential cmake pkg-config
           libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
           libgeographiclib-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
           libplplot-dev plplot-driver-cairo gpsd-clients libnetcdf-dev libcsv-dev
-          pybind11-dev python3-dev python3-numpy python3-pandas)
+          pybind11-dev python3-dev python3-numpy python3-pandas
+          simavr libsimavr-dev gcc-avr avr-libc arduino-core-avr arduino-mk libssl-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
