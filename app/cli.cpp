@@ -37,6 +37,7 @@
 #include "render_command.hpp"
 #include "run_command.hpp"
 #include "sweep_command.hpp"
+#include "firmware_command.hpp"
 #include "validate_command.hpp"
 #include "vesselsim/analysis/decay_analysis.hpp"
 #include "vesselsim/scenario/input_error.hpp"
@@ -95,6 +96,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   AddWqiCommand(app, selected);
   AddBemCommand(app, selected);
   AddSweepCommand(app, selected);
+  AddFirmwareCommand(app, selected);
   if (const std::optional<int> code = Parse(app, argc, argv, out, err)) return *code;
   return RunSelected(selected, out, err);
 }

@@ -20,3 +20,7 @@ target_link_libraries(vesselsim_bench_radiation_memory PRIVATE vesselsim_hydro b
 
 add_executable(vesselsim_bench_panel_method panel_method_bench.cpp)
 target_link_libraries(vesselsim_bench_panel_method PRIVATE vesselsim_hydro benchmark::benchmark vesselsim_warnings)
+
+add_executable(vesselsim_bench_firmware firmware_mission_bench.cpp)
+target_link_libraries(vesselsim_bench_firmware PRIVATE vesselsim_record benchmark::benchmark vesselsim_warnings)
+target_compile_definitions(vesselsim_bench_firmware PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

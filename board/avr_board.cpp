@@ -106,11 +106,14 @@ struct BoardHooks {
     }
     if (v.u.twi.msg & TWI_COND_READ) avr_raise_irq(s.twi_in, avr_twi_irq_msg(TWI_COND_READ, s.selected, b->compass_.Read()));
   }
-  // Hands the GPS bytes over as they complete; a byte finding two unread ones is lost (overrun).
+  // Hands the GPS bytes over as they complete. simavr queues them in the UART's 64-byte FIFO and
+  // presents them to the sketch one every 11 bit times (it counts a parity bit that 8N1 has not), so
+  // the sketch sees a 140-byte fix some 14 ms later than the line delivers it; a byte finding that
+  // FIFO full (the sketch not reading its serial port at all) is lost and counted as an overrun.
   static avr_cycle_count_t GpsByte(avr_t* avr, avr_cycle_count_t when, void* param) {
     auto* b = static_cast<AvrBoard*>(param);
     while (auto byte = b->gps_.Take(when)) {
-      if (b->sim_->gps_uart && Unread(*b->sim_->gps_uart) >= 2) {
+      if (b->sim_->gps_uart && Unread(*b->sim_->gps_uart) >= uart_fifo_fifo_size - 1) {
         ++b->counters_.serial_overruns;
       } else {
         avr_raise_irq(b->sim_->gps_in, *byte);

@@ -6,6 +6,7 @@
 #include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/controllers/transfer_function.hpp"
 #include "vesselsim/base/units.hpp"
+#include "vesselsim/sim/firmware_board.hpp"
 
 namespace vesselsim::record {
 namespace {
@@ -67,8 +68,7 @@ nlohmann::json MissionTracker::Json(const sim::State& final_state) const {
   const std::vector<sim::MissionPoint>& mission = model_->mission;
   nlohmann::json wps = nlohmann::json::array();
   bool all = true;
-  const std::vector<controllers::MissionEvent> none;
-  const auto& events = final_state.autopilot ? final_state.autopilot->mission().events() : none;
+  const auto& events = sim::MissionEvents(final_state);
   for (std::size_t i = 0; i < mission.size(); ++i) {
     const bool reached = arrival_t_[i] >= 0;
     all = all && reached;
@@ -92,13 +92,12 @@ nlohmann::json MissionTracker::Json(const sim::State& final_state) const {
     log.push_back({{"t_s", e.t}, {"waypoint", e.waypoint < 0 ? std::string("home") : mission[static_cast<std::size_t>(e.waypoint)].name},
                    {"event", e.what}});
   }
-  const controllers::MissionPhase phase =
-      final_state.autopilot ? final_state.autopilot->mission().phase() : controllers::MissionPhase::kTransit;
+  const controllers::MissionPhase phase = sim::MissionPhaseOf(final_state);
   return {{"waypoints", wps},
           {"all_reached", all},
           {"acceptance_radius_m", model_->run.acceptance_radius_m},
           {"final_phase", controllers::ToString(phase)},
-          {"aborted", final_state.autopilot && final_state.autopilot->mission().aborted()},
+          {"aborted", sim::MissionAborted(final_state)},
           {"home_closest_approach_m", home_closest_},
           {"events", log}};
 }

@@ -8,6 +8,7 @@
 #include "vesselsim/analysis/response_analysis.hpp"
 #include "vesselsim/record/nmea.hpp"
 #include "vesselsim/record/sampling_report.hpp"
+#include "vesselsim/sim/firmware_board.hpp"
 #include "vesselsim/sim/simulator.hpp"
 #include "vesselsim/base/units.hpp"
 
@@ -310,12 +311,32 @@ void SummariseSampling(const sim::Model& m, const sim::State& s, const NmeaRecor
   }
 }
 
+// The emulated board: what ran (issue #14's contract: mcu, f_cpu_hz, cycles, elf, sha256) and what it
+// counted; DIR/firmware.log.
+void SummariseFirmware(const sim::Model& m, const sim::State& s, RunResult& r) {
+  const sim::FirmwareConfig& f = *m.firmware;
+  nlohmann::json j = {{"mcu", f.mcu}, {"f_cpu_hz", f.f_cpu_hz}, {"elf", f.elf}, {"sha256", f.sha256}, {"source", f.source},
+                      {"mode_switch", f.mission_mode ? "mission" : "heading"}};
+  if (s.firmware) {
+    const sim::FirmwareStats st = sim::Stats(*s.firmware);
+    j["cycles"] = st.cycles;
+    j["serial_overruns"] = st.serial_overruns;
+    j["i2c_naks"] = st.i2c_naks;
+    j["resets"] = st.resets;
+    j["xbee_lines"] = st.xbee_lines;
+    j["mcu_wall_time_s"] = s.firmware->wall_time_s;
+    r.firmware_log = s.firmware->log;
+  }
+  r.summary["firmware"] = j;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> RunFiles(const RunResult& r) {
   std::vector<std::pair<std::string, std::string>> files{{"log.csv", r.log.ToText()}, {"summary.json", r.summary.dump(2) + "\n"}};
   for (const auto& [name, text] : {std::pair<std::string, const std::string*>{"samples.csv", &r.samples_csv},
-                                   {"shore.csv", &r.shore_csv}, {"nmea.txt", &r.nmea}, {"depth_map.csv", &r.depth_map_csv}}) {
+                                   {"shore.csv", &r.shore_csv}, {"nmea.txt", &r.nmea}, {"depth_map.csv", &r.depth_map_csv},
+                                   {"firmware.log", &r.firmware_log}}) {
     if (!text->empty()) files.emplace_back(name, *text);
   }
   return files;
@@ -353,6 +374,7 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model) {
   if (m.autopilot) j["autopilot"] = AutopilotJson(m, r.log);
   if (m.autopilot && m.autopilot->mode == controllers::AutopilotMode::kMission) j["mission"] = rec.tracker.Json(s);
   if (m.run.sampling) SummariseSampling(m, s, rec.nmea, r);
+  if (m.firmware) SummariseFirmware(m, s, r);
   const Vec3 euler = hydro::EulerFromRotation(s.q_NB.toRotationMatrix()) * kRadToDeg;
   j["final"] = {{"t_s", s.t}, {"position_m", Vector(s.p_NB_N)}, {"euler_deg", Vector(euler)}};
   return r;

@@ -366,6 +366,21 @@ void ReadMission(YamlReader& m, const OriginSpec& origin, AutopilotSpec& a) {
   m.Finish();
 }
 
+// autopilot.firmware: the path must exist here; what it holds is checked when the model compiles
+// (sim/autopilot_compiler.cpp: an AVR ELF for the ATmega2560, or a sketch that builds).
+void ReadFirmware(YamlReader& r, AutopilotSpec& a) {
+  a.firmware_mark = r.MarkOf("firmware");
+  const std::string file = r.Text("firmware", "");
+  if (file.empty()) return;
+  a.firmware = Resolve(file, a.firmware_mark.file);
+  if (!fs::exists(a.firmware)) {
+    r.Error("firmware", "an ELF built for the ATmega2560 or an Arduino sketch folder", "'" + a.firmware + "' does not exist");
+  }
+  if (a.mode == "manoeuvre") {
+    r.Error("mode", "heading or mission with a firmware (the sketch flies those two: its mode switch)", "manoeuvre");
+  }
+}
+
 // The autopilot section; thruster and sensor names are checked against the vessel.
 AutopilotSpec ReadAutopilot(YamlReader& r, const VesselSpec& vessel, const OriginSpec& origin) {
   AutopilotSpec a;
@@ -426,6 +441,7 @@ AutopilotSpec ReadAutopilot(YamlReader& r, const VesselSpec& vessel, const Origi
     a.switch_heading = m->Number("switch_heading_deg", {0, 180, true, true}, a.switch_heading / kDegToRad) * kDegToRad;
     m->Finish();
   }
+  ReadFirmware(r, a);
   r.Finish();
   return a;
 }

@@ -13,10 +13,12 @@ add_library(vesselsim_sim
   radio_link.cpp
   onboard_logger.cpp
   external_command.cpp
+  firmware_board.cpp
+  nmea_sentences.cpp
   bullet_body.cpp
   simulator.cpp)
 add_library(vesselsim::sim ALIAS vesselsim_sim)
 target_include_directories(vesselsim_sim PUBLIC include)
 target_link_libraries(vesselsim_sim
   PUBLIC vesselsim_scenario vesselsim_hydro vesselsim_controllers
-  PRIVATE PkgConfig::BULLET PkgConfig::GEOGRAPHICLIB vesselsim_warnings)
+  PRIVATE vesselsim_board PkgConfig::BULLET PkgConfig::GEOGRAPHICLIB vesselsim_warnings)

@@ -1,10 +1,14 @@
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include "compile_stages.hpp"
 #include "vesselsim/base/units.hpp"
+#include "vesselsim/board/firmware_elf.hpp"
+#include "vesselsim/sim/nmea_sentences.hpp"
+#include "vesselsim/sim/panel_coefficients.hpp"
 
 namespace vesselsim::sim {
 namespace {
@@ -19,6 +23,33 @@ void CompileMission(const scenario::Scenario& s, Model& m) {
                               north, up);
     m.mission.push_back({w.name, w.latitude_rad * base::kRadToDeg, w.longitude_rad * base::kRadToDeg, {north, east}, w.hold});
   }
+}
+
+// autopilot.firmware: the ELF checked (or the sketch folder built into the cache) before anything runs,
+// so that bad firmware is an input error (exit 2) with nothing written.
+void CompileFirmware(const scenario::Scenario& s, Model& m, std::vector<scenario::Diagnostic>& problems) {
+  const scenario::AutopilotSpec& a = s.autopilot;
+  const scenario::SourceMark at = MarkOr(a.firmware_mark, s.path, "autopilot.firmware");
+  auto f = std::make_shared<FirmwareConfig>();
+  f->source = a.firmware;
+  try {
+    f->elf = std::filesystem::is_directory(a.firmware) ? board::CachedSketchElf(a.firmware, std::filesystem::path(CacheDirectory()) / "firmware").string() : a.firmware;
+    const board::FirmwareInfo info = board::CheckFirmwareElf(f->elf);
+    f->sha256 = info.sha256;
+    f->mcu = info.mcu;
+  } catch (const board::FirmwareError& e) {
+    problems.push_back({at, "an ELF built for the ATmega2560, or an Arduino sketch folder that builds", e.what(), {}});
+    return;
+  }
+  if (m.autopilot_thrusters.size() != 4) {
+    problems.push_back({at, "four thrusters for the sketch's four ESC outputs (vessel.thrusters, autopilot.thrusters)",
+                        std::to_string(m.autopilot_thrusters.size()), {}});
+  }
+  f->mission_mode = a.mode == "mission";
+  f->utc0 = std::max(0.0, ParseUtc(s.nmea.start_utc));
+  f->origin_height_m = s.environment.origin.height_m;
+  f->escs = m.autopilot_thrusters;
+  m.firmware = f;
 }
 
 }  // namespace
@@ -93,6 +124,7 @@ void CompileAutopilot(const scenario::Scenario& s, Model& m, std::vector<scenari
   c->manoeuvre.yaw_moment = a.delta / kRudderFull * allocator.MaxYawMoment();
   c->manoeuvre.switch_heading = a.switch_heading;
   m.autopilot = c;
+  if (!a.firmware.empty()) CompileFirmware(s, m, problems);
 }
 
 }  // namespace vesselsim::sim

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vesselsim/base/units.hpp"
+#include "vesselsim/sim/firmware_board.hpp"
 
 namespace vesselsim::sim {
 namespace {
@@ -28,7 +29,7 @@ void RecordReadings(const Model& m, State& s) {
   // The sounder's reading where the GPS says the boat is.
   for (std::size_t i = 0; i < m.probes.probes.size(); ++i) {
     const ProbeReading& p = log.probes.readings[i];
-    if (m.probes.probes[i].kind != ProbeKind::kDepth || !p.wet || p.t != s.t || !s.autopilot) continue;
+    if (m.probes.probes[i].kind != ProbeKind::kDepth || !p.wet || p.t != s.t || !(s.autopilot || s.firmware)) continue;
     const Eigen::Vector2d ne = s.autopilot_output.position_N;
     const std::pair<long, long> key{std::lround(ne.x() / kDepthCell), std::lround(ne.y() / kDepthCell)};
     DepthCell& cell = log.depth_map.Mutable()[key];
@@ -118,11 +119,9 @@ LoggerState InitialLoggerState(const Model& m) {
 void StepLogger(const Model& m, State& s) {
   if (!m.probes.probes.empty()) RecordReadings(m, s);
   LoggerState& log = s.logger;
-  if (s.autopilot) {
-    const auto& events = s.autopilot->mission().events();
-    for (; log.events_seen < events.size(); ++log.events_seen) {
-      if (events[log.events_seen].what == "sampled") TakeSample(m, s, events[log.events_seen].waypoint);
-    }
+  const auto& events = MissionEvents(s);
+  for (; log.events_seen < events.size(); ++log.events_seen) {
+    if (events[log.events_seen].what == "sampled") TakeSample(m, s, events[log.events_seen].waypoint);
   }
   if (log.radio) log.radio->Step(s.t, s.p_NB_N);
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bullet_body.hpp"
+#include "vesselsim/sim/firmware_board.hpp"
 #include "vesselsim/sim/onboard_logger.hpp"
 
 namespace vesselsim::sim {
@@ -16,6 +17,7 @@ const char* ToString(RunStatus s) {
     case RunStatus::kDiverged: return "diverged";
     case RunStatus::kCapsized: return "capsized";
     case RunStatus::kSank: return "sank";
+    case RunStatus::kFirmware: return "firmware";
   }
   return "unknown";
 }
@@ -43,7 +45,11 @@ State Simulator::InitialState() const {
   s.thrust.assign(m.thrusters.size(), 0.0);
   for (const hydro::Thruster& t : m.thrusters) s.pwm.push_back(t.spec().pwm_neutral);
   s.sensors = InitialSensorState(m.seed);
-  if (m.autopilot) s.autopilot.emplace(*m.autopilot);
+  if (m.firmware) {
+    s.firmware = StartFirmware(m);
+  } else if (m.autopilot) {
+    s.autopilot.emplace(*m.autopilot);
+  }
   s.logger = InitialLoggerState(m);
   if (m.radiation) s.radiation = m.radiation->InitialState();
   return s;
@@ -116,8 +122,10 @@ void Simulator::UpdateControl(State& s) const {
   const Model& m = *model_;
   if (m.thrusters.empty()) return;
   // Sensors are read only where someone reads them: the autopilot, or the NMEA output.
-  if (s.autopilot || m.sensors_always) SampleSensors(m.sensors, s, m.dt, s.sensors);
-  if (s.autopilot && s.step % m.autopilot_every == 0) {
+  if (s.autopilot || s.firmware || m.sensors_always) SampleSensors(m.sensors, s, m.dt, s.sensors);
+  if (s.firmware) {
+    StepFirmware(m, s);  // the emulated board reads the sensors and writes s.pwm
+  } else if (s.autopilot && s.step % m.autopilot_every == 0) {
     // The firmware sees the sensor readings and nothing else of the state.
     s.autopilot_output = s.autopilot->Update(s.sensors.latest);
     for (std::size_t j = 0; j < m.autopilot_thrusters.size(); ++j) s.pwm[m.autopilot_thrusters[j]] = s.autopilot_output.pwm[j];

@@ -87,7 +87,8 @@ vesselsim_test_suite(vesselsim_regression_tests regression
   regression/free_decay_regression_test.cpp
   regression/paper_tables_test.cpp
   regression/autopilot_regression_test.cpp
-  regression/field_day_regression_test.cpp)
+  regression/field_day_regression_test.cpp
+  regression/firmware_regression_test.cpp)
 target_link_libraries(vesselsim_regression_tests PRIVATE vesselsim_experiments)
 
 vesselsim_test_suite(vesselsim_experiments_tests regression
@@ -101,7 +102,8 @@ target_link_libraries(vesselsim_experiments_tests PRIVATE vesselsim_experiments)
 vesselsim_test_suite(vesselsim_cli_tests cli
   app/cli_test.cpp
   app/bem_command_test.cpp
-  app/sweep_command_test.cpp)
+  app/sweep_command_test.cpp
+  app/firmware_command_test.cpp)
 target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(vesselsim_cli_tests PRIVATE VESSELSIM_BINARY="$<TARGET_FILE:vesselsim>")
 add_dependencies(vesselsim_cli_tests vesselsim)

@@ -7,6 +7,9 @@
 #
 #   tools/build_firmware.sh SKETCH_DIR OUT.elf [WORK_DIR]
 #
+# The sketch's objects go to WORK_DIR (default: a temporary folder beside OUT.elf); the core's and
+# Wire's, the same for every sketch, are built once into arduino-core/ beside OUT.elf and shared.
+#
 # Exit status: 0 built; 2 bad arguments, no toolchain, or a sketch that does not compile (the
 # compiler's messages on stderr).
 set -eu
@@ -16,7 +19,10 @@ if [ $# -lt 2 ]; then
 fi
 sketch=$1
 out=$2
-work=${3:-$(dirname "$out")/$(basename "$out" .elf).build}
+# Without WORK_DIR the sketch's objects go to a folder of this process's own (two builds of one sketch
+# may run at once: a test suite's parallel tests), removed after the link.
+work=${3:-$(dirname "$out")/$(basename "$out" .elf).build.$$}
+[ $# -ge 3 ] || trap 'rm -rf "$work"' EXIT
 core=${ARDUINO_AVR_DIR:-/usr/share/arduino/hardware/arduino/avr}
 cc=${AVR_GCC:-avr-gcc}
 cxx=${AVR_GXX:-avr-g++}
@@ -28,7 +34,8 @@ done
 set -- "$sketch"/*.ino
 [ -f "$1" ] || { echo "$0: no .ino file in $sketch" >&2; exit 2; }
 
-mkdir -p "$work/core" "$work/sketch"
+coredir=$(dirname "$out")/arduino-core
+mkdir -p "$coredir" "$work/sketch"
 wire=$core/libraries/Wire/src
 common="-mmcu=atmega2560 -DF_CPU=16000000L -DARDUINO=10807 -DARDUINO_AVR_MEGA2560 -DARDUINO_ARCH_AVR -Os -g
   -ffunction-sections -fdata-sections -flto -fno-fat-lto-objects -I$core/cores/arduino -I$core/variants/mega
@@ -38,17 +45,18 @@ cxxflags="$common -std=gnu++11 -fpermissive -fno-exceptions -fno-threadsafe-stat
 
 fail() { echo "$0: $1 does not compile" >&2; exit 2; }
 objects=""
-# The core and Wire: built once per work folder.
+# The core and Wire: built once, written under a temporary name so a broken build leaves no object.
 for src in "$core"/cores/arduino/*.c "$core"/cores/arduino/*.cpp "$core"/cores/arduino/*.S "$wire"/Wire.cpp \
            "$wire"/utility/twi.c; do
-  obj="$work/core/$(basename "$src").o"
+  obj="$coredir/$(basename "$src").o"
   if [ ! -f "$obj" ]; then
     # (-w: the core's own warnings are not the sketch's to fix)
     case "$src" in
-      *.c) "$cc" $cflags -w -c "$src" -o "$obj" || fail "$src" ;;
-      *.S) "$cc" $common -w -x assembler-with-cpp -c "$src" -o "$obj" || fail "$src" ;;
-      *) "$cxx" $cxxflags -w -c "$src" -o "$obj" || fail "$src" ;;
+      *.c) "$cc" $cflags -w -c "$src" -o "$obj.$$.tmp" || fail "$src" ;;
+      *.S) "$cc" $common -w -x assembler-with-cpp -c "$src" -o "$obj.$$.tmp" || fail "$src" ;;
+      *) "$cxx" $cxxflags -w -c "$src" -o "$obj.$$.tmp" || fail "$src" ;;
     esac
+    mv -f "$obj.$$.tmp" "$obj"  # (a build beside this one may have written it too: the same object)
   fi
   objects="$objects $obj"
 done
@@ -64,5 +72,5 @@ for src in "$sketch"/*.ino "$sketch"/*.cpp "$sketch"/*.c; do
   esac
   objects="$objects $obj"
 done
-"$cc" -mmcu=atmega2560 -Os -flto -fuse-linker-plugin -Wl,--gc-sections -o "$out.tmp" $objects -lm || fail "$sketch (link)"
-mv "$out.tmp" "$out"
+"$cc" -mmcu=atmega2560 -Os -flto -fuse-linker-plugin -Wl,--gc-sections -o "$out.$$.tmp" $objects -lm || fail "$sketch (link)"
+mv -f "$out.$$.tmp" "$out"

@@ -30,7 +30,7 @@ struct BoardConfig {
 };
 
 struct BoardCounters {
-  long serial_overruns = 0;   // GPS bytes lost: the sketch left two unread when another completed
+  long serial_overruns = 0;   // GPS bytes lost: the UART's receive FIFO was full when they completed
   long i2c_naks = 0;          // START to an address no part answers
   long resets = 0;            // MCU resets after power on (watchdog, a jump to 0)
 };

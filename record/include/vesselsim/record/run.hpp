@@ -25,6 +25,7 @@ struct RunResult {
   // Sampling missions (a vessel with probes, or a radio): DIR/samples.csv, DIR/shore.csv, DIR/nmea.txt,
   // DIR/depth_map.csv.
   std::string samples_csv, shore_csv, nmea, depth_map_csv;
+  std::string firmware_log;    // a firmware run: what the sketch printed on Serial (DIR/firmware.log)
 };
 
 // Log columns, each with its unit: time, NED position of the CG, heave from equilibrium, ZYX Euler

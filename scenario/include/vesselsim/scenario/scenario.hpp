@@ -328,6 +328,11 @@ struct AutopilotSpec {
   // thrusters give), switched at +-switch_heading for a zig-zag.
   std::string manoeuvre = "step";      // step, zigzag, turn
   double manoeuvre_start = 20, delta = 20 * 3.141592653589793 / 180, switch_heading = 20 * 3.141592653589793 / 180;
+  // Firmware in the loop (sim/firmware_board.hpp): an ELF built for the ATmega2560 or an Arduino sketch
+  // folder (built and cached), resolved against the scenario file; empty: the built-in autopilot. The
+  // sketch flies its own gains and waypoints; the ones above are what the run's reports judge it by.
+  std::string firmware;
+  SourceMark firmware_mark;
 };
 
 // Frames of the run (render/, drawn by the command line after the run).

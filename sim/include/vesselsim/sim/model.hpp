@@ -23,6 +23,7 @@
 #include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/hydro/thruster.hpp"
 #include "vesselsim/scenario/scenario.hpp"
+#include "vesselsim/sim/firmware_board.hpp"
 #include "vesselsim/sim/probes.hpp"
 #include "vesselsim/sim/sensors.hpp"
 
@@ -140,6 +141,9 @@ struct Model {
   std::shared_ptr<const controllers::AutopilotConfig> autopilot;
   std::int64_t autopilot_every = 0;
   std::vector<std::size_t> autopilot_thrusters;
+  // The emulated board that flies instead of the built-in autopilot (autopilot.firmware); null without.
+  // `autopilot` stays: the reports judge the firmware by the scenario's autopilot settings.
+  std::shared_ptr<const FirmwareConfig> firmware;
   controllers::PidGains heading_gains;  // as given or designed on the vessel's Nomoto model
   std::vector<MissionPoint> mission;    // the autopilot's waypoints, judged on the true track
   ProbeSuite probes;                    // water-quality probes, the river's field and bed

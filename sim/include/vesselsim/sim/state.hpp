@@ -2,6 +2,7 @@
 // The whole mutable state of a run: a copyable value (DESIGN.md; MuJoCo's mjData). Model + State is
 // the simulation: copying a State and stepping both copies gives identical runs.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -15,7 +16,10 @@
 
 namespace vesselsim::sim {
 
-enum class RunStatus { kOk, kDiverged, kCapsized, kSank };
+struct FirmwareBoard;  // firmware_board.hpp
+
+// kFirmware: the emulated board crashed, reset or stopped its servo pulses (firmware_board.hpp).
+enum class RunStatus { kOk, kDiverged, kCapsized, kSank, kFirmware };
 const char* ToString(RunStatus s);
 
 // The sensors' memory: their random stream, the GPS error's slow part, and the latest readings
@@ -42,6 +46,8 @@ struct State {
   SensorState sensors;
   std::optional<controllers::Autopilot> autopilot;   // the firmware's memory
   controllers::AutopilotOutput autopilot_output;     // its last update
+  // The emulated board instead of the built-in autopilot (firmware_board.hpp): shared, not copied.
+  std::shared_ptr<FirmwareBoard> firmware;
   LoggerState logger;                  // probes, samples, depth map, radio (logger_state.hpp)
   RunStatus status = RunStatus::kOk;
   std::string reason;                  // why the run ended early
