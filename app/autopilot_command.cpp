@@ -48,7 +48,8 @@ void PrintPoles(const std::vector<ctl::Complex>& poles, std::ostream& out) {
 }
 
 void PrintAnalysis(const AutopilotArgs& a, const record::HeadingLoopAnalysis& l, std::ostream& out) {
-  out << "heading loop: plant r/delta = [" << a.num << "] / [" << a.den << "], psi = r / s, PID on the heading error\n"
+  out << "heading loop: plant r/delta = [" << a.num << "] / [" << a.den << "], psi = r / s, PID on the heading error, derivative on the "
+      << (l.derivative_on == ctl::DerivativeOn::kMeasurement ? "measured rate" : "error") << "\n"
       << "  gains" << (a.design.empty() ? "" : " (designed)") << ": Kp " << l.gains.kp << ", Ki " << l.gains.ki << ", Kd "
       << l.gains.kd << "\n"
       << "  plant poles:";
@@ -80,15 +81,19 @@ void AddAutopilotCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--kd", a->kd, "derivative gain");
   cmd->add_option("--design", a->design, "wn,zeta: design the gains by pole placement instead");
   cmd->add_flag("--json", a->json, "print JSON");
+  cmd->add_option("--derivative-on", a->derivative_on,
+                  "measurement (default: the firmware's, on the measured yaw rate) or error (textbook)")
+      ->check(CLI::IsMember({"measurement", "error"}));
   cmd->add_option("--plots", a->plots_dir, "write root_locus.png, step.png and bode.png into this folder");
   SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream&) { return DoAutopilotAnalyze(*a, out); });
 }
 
 int DoAutopilotAnalyze(const AutopilotArgs& a, std::ostream& out) {
   const ctl::TransferFunction plant = ReadPlant(a);
-  const record::HeadingLoopAnalysis l = record::AnalyseHeadingLoop(plant, ReadGains(a, plant));
+  const ctl::DerivativeOn derivative = a.derivative_on == "error" ? ctl::DerivativeOn::kError : ctl::DerivativeOn::kMeasurement;
+  const record::HeadingLoopAnalysis l = record::AnalyseHeadingLoop(plant, ReadGains(a, plant), derivative);
   std::vector<std::string> plot_files;
-  if (!a.plots_dir.empty()) plot_files = pictures::WriteAutopilotPlots(plant, l.gains, a.plots_dir);
+  if (!a.plots_dir.empty()) plot_files = pictures::WriteAutopilotPlots(plant, l.gains, a.plots_dir, derivative);
   if (a.json) {
     out << record::HeadingLoopJson(l).dump(2) << "\n";
     return kOk;

@@ -16,6 +16,7 @@ struct AutopilotArgs {
   std::optional<double> kp, ki, kd;
   bool json = false;
   std::string plots_dir;
+  std::string derivative_on = "measurement";  // where the PID takes its derivative: measurement or error
 };
 
 // Registers `autopilot` and its one subcommand `analyze`, which is what selects the work.

@@ -2,6 +2,7 @@
 add_library(vesselsim_controllers
   transfer_function.cpp
   heading_pid.cpp
+  heading_loop.cpp
   pid.cpp
   thrust_allocation.cpp
   local_tangent_plane.cpp

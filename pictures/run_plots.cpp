@@ -167,7 +167,7 @@ std::vector<std::string> WriteRunPlots(const sim::Model& m, const record::RunRes
 }
 
 std::vector<std::string> WriteAutopilotPlots(const controllers::TransferFunction& plant, const controllers::PidGains& g,
-                                             const std::string& dir) {
+                                             const std::string& dir, controllers::DerivativeOn derivative_on) {
   fs::create_directories(dir);
   std::vector<std::string> files;
   // Root locus of the PID loop: closed-loop poles as all three gains are scaled by k in (0, 3].
@@ -184,7 +184,7 @@ std::vector<std::string> WriteAutopilotPlots(const controllers::TransferFunction
   }
   for (const auto& p : controllers::HeadingOpenLoop(plant, g).Poles()) open.x.push_back(p.real()), open.y.push_back(p.imag());
   files.push_back(Write(dir, "root_locus.png", {{"root locus of the heading loop", "Re [1/s]", "Im [rad/s]", {locus, open, design}}}, 800));
-  const auto closed = controllers::UnityFeedback(controllers::HeadingOpenLoop(plant, g));
+  const auto closed = controllers::HeadingClosedLoop(plant, g, derivative_on);
   if (closed.Stable()) {
     Series step{"heading / set point", {}, {}, Series::Style::kLine, PlotColor(0)};
     controllers::StepResponse(closed, 20, 0.002, step.x, step.y);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "vesselsim/controllers/angles.hpp"
+#include "vesselsim/controllers/heading_loop.hpp"
 #include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/controllers/transfer_function.hpp"
 #include "vesselsim/base/units.hpp"
@@ -116,8 +117,9 @@ nlohmann::json AutopilotJson(const sim::Model& m, const CsvTable& log) {
   // The linear prediction: first-order Nomoto plant r / N = K / (1 + T s) with the PID.
   std::optional<controllers::StepMetrics> predicted;
   if (const auto& n = m.run.nomoto_first_order) {
-    const controllers::TransferFunction closed = controllers::UnityFeedback(
-        controllers::HeadingOpenLoop({{(*n)[0]}, {(*n)[1], 1.0}}, m.heading_gains));
+    // With the derivative on the measured rate, as the autopilot (pid.hpp) and the firmware run it.
+    const controllers::TransferFunction closed = controllers::HeadingClosedLoop(
+        {{(*n)[0]}, {(*n)[1], 1.0}}, m.heading_gains, controllers::DerivativeOn::kMeasurement);
     if (closed.Stable()) {
       std::vector<double> t, y;
       controllers::StepResponse(closed, 120, 0.005, t, y);
@@ -160,7 +162,8 @@ nlohmann::json AutopilotJson(const sim::Model& m, const CsvTable& log) {
     if (predicted) {
       s["predicted"] = {{"rise_time_s", predicted->rise_time_s}, {"overshoot_pct", predicted->overshoot_pct},
                         {"settling_time_s", predicted->settling_time_s}, {"settling_band", "2 % of the step"},
-                        {"model", "first-order Nomoto of vessel.nomoto with the PID, no saturation, no noise"}};
+                        {"model", "first-order Nomoto of vessel.nomoto with the PID, derivative on the measured rate, "
+                                  "no saturation, no noise"}};
     }
     steps.push_back(s);
   }

@@ -35,10 +35,11 @@ double DecayColumnToSi(const std::string& column) {
 
 ctl::TransferFunction PaperYawRatePlant() { return {{1.9103, 5.799}, {0.3037, 0.7488, -1}}; }
 
-HeadingLoopAnalysis AnalyseHeadingLoop(const ctl::TransferFunction& plant, const ctl::PidGains& gains) {
-  HeadingLoopAnalysis l{gains, plant.Poles(), {}, plant.Stable(), false, std::nullopt, {}};
+HeadingLoopAnalysis AnalyseHeadingLoop(const ctl::TransferFunction& plant, const ctl::PidGains& gains,
+                                       ctl::DerivativeOn derivative_on) {
+  HeadingLoopAnalysis l{gains, plant.Poles(), {}, plant.Stable(), false, std::nullopt, {}, derivative_on};
   const ctl::TransferFunction open = ctl::HeadingOpenLoop(plant, gains);
-  const ctl::TransferFunction closed = ctl::UnityFeedback(open);
+  const ctl::TransferFunction closed = ctl::HeadingClosedLoop(plant, gains, derivative_on);
   l.closed_poles = closed.Poles();
   l.stable = closed.Stable();
   if (l.stable) {
@@ -61,6 +62,7 @@ nlohmann::json HeadingLoopJson(const HeadingLoopAnalysis& l) {
   j["step"] = l.step ? nlohmann::json{{"rise_time_s", l.step->rise_time_s}, {"overshoot_pct", l.step->overshoot_pct},
                                       {"settling_time_s", l.step->settling_time_s}}
                      : nlohmann::json(nullptr);
+  j["derivative_on"] = ctl::ToString(l.derivative_on);
   j["gain_margin_db"] = OptionalJson(l.margins.gain_margin_db);
   j["phase_margin_deg"] = OptionalJson(l.margins.phase_margin_deg);
   return j;

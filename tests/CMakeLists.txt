@@ -50,6 +50,7 @@ target_link_libraries(vesselsim_hydro_tests PRIVATE vesselsim_hydro)
 vesselsim_test_suite(vesselsim_controllers_tests unit
   controllers/transfer_function_test.cpp
   controllers/pid_test.cpp
+  controllers/heading_loop_test.cpp
   controllers/thrust_allocation_test.cpp
   controllers/guidance_test.cpp
   controllers/nomoto_identification_test.cpp)

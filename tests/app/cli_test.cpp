@@ -197,6 +197,16 @@ TEST(Cli, AutopilotAnalyzeKeepsItsContract) {
   const Result design = Cli({"autopilot", "analyze", "--design", "2,0.8", "--json"});
   ASSERT_EQ(design.code, 0);
   EXPECT_GT(nlohmann::json::parse(design.out)["gains"]["kp"].get<double>(), 0.0);
+  // The firmware's structure by default (derivative on the measured rate), the textbook one on request.
+  const std::vector<std::string> paper_gains = {"autopilot", "analyze", "--kp", "2", "--ki", "0.2", "--kd", "0.8", "--json"};
+  const nlohmann::json measured = nlohmann::json::parse(Cli(paper_gains).out);
+  std::vector<std::string> on_error = paper_gains;
+  on_error.insert(on_error.end(), {"--derivative-on", "error"});
+  const nlohmann::json error = nlohmann::json::parse(Cli(on_error).out);
+  EXPECT_EQ(measured["derivative_on"], "measurement");
+  EXPECT_NEAR(measured["step"]["overshoot_pct"].get<double>(), 16.3, 0.1);
+  EXPECT_NEAR(error["step"]["overshoot_pct"].get<double>(), 34.9, 0.1);
+  EXPECT_EQ(Cli({"autopilot", "analyze", "--kp", "1", "--ki", "1", "--kd", "1", "--derivative-on", "rate"}).code, 2);
   EXPECT_EQ(Cli({"autopilot", "analyze", "--kp", "1"}).code, 2);                                // gains missing
   EXPECT_EQ(Cli({"autopilot", "analyze", "--kp", "1", "--ki", "nan", "--kd", "1"}).code, 2);    // not finite
   EXPECT_EQ(Cli({"autopilot", "analyze", "--design", "2", "--num", "1,x"}).code, 2);

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "vesselsim/controllers/heading_loop.hpp"
+
 #include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/sim/model.hpp"
 #include "vesselsim/record/run.hpp"
@@ -15,7 +17,9 @@ namespace vesselsim::pictures {
 // Returns the files written.
 std::vector<std::string> WriteRunPlots(const sim::Model& model, const record::RunResult& result, const std::string& dir);
 
+// root_locus.png, step.png (the derivative where `derivative_on` puts it) and bode.png of the heading loop.
 std::vector<std::string> WriteAutopilotPlots(const controllers::TransferFunction& plant, const controllers::PidGains& gains,
-                                             const std::string& dir);
+                                             const std::string& dir,
+                                             controllers::DerivativeOn derivative_on = controllers::DerivativeOn::kMeasurement);
 
 }  // namespace vesselsim::pictures

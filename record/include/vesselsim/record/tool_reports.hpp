@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vesselsim/controllers/heading_pid.hpp"
+#include "vesselsim/controllers/heading_loop.hpp"
 #include "vesselsim/controllers/transfer_function.hpp"
 #include "vesselsim/sim/model.hpp"
 
@@ -31,9 +32,13 @@ struct HeadingLoopAnalysis {
   bool plant_stable = false, stable = false;
   std::optional<controllers::StepMetrics> step;  // of the closed loop, when it is stable
   controllers::Margins margins;                  // of the open loop
+  controllers::DerivativeOn derivative_on = controllers::DerivativeOn::kMeasurement;  // of the step
 };
-// The PID heading loop on yaw-rate plant `plant`, psi = r / s, in negative feedback on the heading.
-HeadingLoopAnalysis AnalyseHeadingLoop(const controllers::TransferFunction& plant, const controllers::PidGains& gains);
+// The PID heading loop on yaw-rate plant `plant`, psi = r / s, in negative feedback on the heading; its
+// step with the derivative on the measured rate, as the firmware runs it (controllers/heading_loop.hpp),
+// or on the error.
+HeadingLoopAnalysis AnalyseHeadingLoop(const controllers::TransferFunction& plant, const controllers::PidGains& gains,
+                                       controllers::DerivativeOn derivative_on = controllers::DerivativeOn::kMeasurement);
 nlohmann::json HeadingLoopJson(const HeadingLoopAnalysis& analysis);
 
 // The DOE WQI with its sub-indices and the INWQS classes of one set of values: DO [% saturation], BOD,
