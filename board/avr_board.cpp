@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "vesselsim/board/firmware_elf.hpp"
+#include "elf_firmware_memory.hpp"
 
 namespace vesselsim::board {
 
@@ -142,8 +143,7 @@ AvrBoard::AvrBoard(BoardConfig config)
   s.avr->log = 0;
   fw.frequency = static_cast<uint32_t>(config_.f_cpu_hz);
   avr_load_firmware(s.avr, &fw);
-  std::free(fw.flash);
-  std::free(fw.eeprom);
+  FreeElfFirmware(fw);
   s.avr->frequency = static_cast<uint32_t>(config_.f_cpu_hz);
   s.avr->sleep = NoSleep;
   s.reset_watch.kind = "vesselsim_reset_watch";
@@ -191,8 +191,9 @@ void AvrBoard::SetAdcVolts(int channel, double volts) {
 void AvrBoard::SetPin(char port, int bit, bool high) {
   avr_ioport_external_t e{};
   e.name = static_cast<unsigned long>(port) & 0x7f;
-  e.mask = 1ul << bit;
-  e.value = high ? 1ul << bit : 0;
+  const auto pin = static_cast<unsigned char>(1u << bit);  // bit-fields of 8 bits
+  e.mask = pin & 0xffu;
+  e.value = high ? pin & 0xffu : 0u;
   avr_ioctl(sim_->avr, AVR_IOCTL_IOPORT_SET_EXTERNAL(port), &e);
   avr_raise_irq(avr_io_getirq(sim_->avr, AVR_IOCTL_IOPORT_GETIRQ(port), bit), high ? 1 : 0);
 }

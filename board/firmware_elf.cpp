@@ -1,5 +1,7 @@
 #include "vesselsim/board/firmware_elf.hpp"
 
+#include "elf_firmware_memory.hpp"
+
 #include <openssl/evp.h>
 #include <simavr/sim_elf.h>
 
@@ -51,6 +53,16 @@ std::string Quoted(const std::string& s) {
 
 }  // namespace
 
+void FreeElfFirmware(elf_firmware_t& fw) {
+  std::free(fw.flash);
+  std::free(fw.eeprom);
+  for (std::uint32_t i = 0; i < fw.symbolcount; ++i) std::free(fw.symbol[i]);
+  std::free(fw.symbol);
+  fw.flash = fw.eeprom = nullptr;
+  fw.symbol = nullptr;
+  fw.symbolcount = 0;
+}
+
 std::string Sha256(const std::string& bytes) {
   std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
   unsigned int n = 0;
@@ -85,8 +97,7 @@ FirmwareInfo CheckFirmwareElf(const std::filesystem::path& elf) {
   avr_global_logger_set(QuietElfLogger);
   elf_firmware_t fw{};
   if (elf_read_firmware(elf.c_str(), &fw) != 0) throw FirmwareError(where + "expected a loadable AVR ELF, simavr could not read it");
-  std::free(fw.flash);
-  std::free(fw.eeprom);
+  FreeElfFirmware(fw);
   FirmwareInfo info;
   if (fw.mmcu[0] && std::string(fw.mmcu) != "atmega2560") {
     throw FirmwareError(where + "expected firmware for atmega2560, its .mmcu section names " + std::string(fw.mmcu));

@@ -22,6 +22,8 @@ struct FirmwareInfo {
 };
 
 // Throws FirmwareError for a missing, unreadable, non-ELF, non-AVR or wrong-MCU file.
+// (What simavr's elf_read_firmware allocates, flash, EEPROM and the symbol table, is freed here and in
+// the board; simavr's own IRQ names and hooks are never freed by avr_terminate: .ci/lsan.supp.)
 FirmwareInfo CheckFirmwareElf(const std::filesystem::path& elf);
 
 // The SHA-256 of a file's bytes, hex (FIPS 180-4).
