@@ -54,7 +54,8 @@ void PrintPoles(const std::vector<ctl::Complex>& poles, std::ostream& out) {
 }
 
 void PrintAnalysis(const AutopilotArgs& a, const record::HeadingLoopAnalysis& l, std::ostream& out) {
-  out << "heading loop: plant r/delta = [" << a.num << "] / [" << a.den << "], psi = r / s, PID on the heading error\n"
+  out << "heading loop: plant r/delta = [" << a.num << "] / [" << a.den << "], psi = r / s, PID on the heading error, derivative on the "
+      << (l.derivative_on == ctl::DerivativeOn::kMeasurement ? "measured rate" : "error") << "\n"
       << "  gains" << (a.design.empty() ? "" : " (designed)") << ": Kp " << l.gains.kp << ", Ki " << l.gains.ki << ", Kd "
       << l.gains.kd << "\n"
       << "  plant poles:";
@@ -88,6 +89,9 @@ void AddAutopilotCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--kd", a->kd, "derivative gain");
   cmd->add_option("--design", a->design, "wn,zeta: design the gains by pole placement instead");
   cmd->add_flag("--json", a->json, "print JSON");
+  cmd->add_option("--derivative-on", a->derivative_on,
+                  "measurement (default: the firmware's, on the measured yaw rate) or error (textbook)")
+      ->check(CLI::IsMember({"measurement", "error"}));
   cmd->add_option("--plots", a->plots_dir, "write root_locus.png, step.png and bode.png into this folder");
   SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream&) { return DoAutopilotAnalyze(*a, out); });
 }
@@ -95,12 +99,13 @@ void AddAutopilotCommand(CLI::App& app, Command& selected) {
 // The analysis, refused where double precision cannot carry it (a result of zeros or NaN printed as
 // if it were one is worse than none): poles whose backward error shows the loop polynomial's
 // coefficients span too many decades, or coefficients out of range altogether.
-record::HeadingLoopAnalysis AnalyseOrRefuse(const AutopilotArgs& a, const ctl::TransferFunction& plant) {
+record::HeadingLoopAnalysis AnalyseOrRefuse(const AutopilotArgs& a, const ctl::TransferFunction& plant,
+                                            ctl::DerivativeOn derivative) {
   const ctl::PidGains gains = ReadGains(a, plant);
   const std::string flags = a.design.empty() ? "--kp/--ki/--kd" : "--design";
   const std::string expected = "gains and a plant whose closed-loop poles double precision can place";
   try {
-    record::HeadingLoopAnalysis l = record::AnalyseHeadingLoop(plant, gains);
+    record::HeadingLoopAnalysis l = record::AnalyseHeadingLoop(plant, gains, derivative);
     constexpr double kMaxBackwardError = 1e-8;
     if (!(l.pole_backward_error <= kMaxBackwardError)) {
       std::string found = "closed-loop poles with a relative residual of ";
@@ -115,9 +120,10 @@ record::HeadingLoopAnalysis AnalyseOrRefuse(const AutopilotArgs& a, const ctl::T
 
 int DoAutopilotAnalyze(const AutopilotArgs& a, std::ostream& out) {
   const ctl::TransferFunction plant = ReadPlant(a);
-  const record::HeadingLoopAnalysis l = AnalyseOrRefuse(a, plant);
+  const ctl::DerivativeOn derivative = a.derivative_on == "error" ? ctl::DerivativeOn::kError : ctl::DerivativeOn::kMeasurement;
+  const record::HeadingLoopAnalysis l = AnalyseOrRefuse(a, plant, derivative);
   std::vector<std::string> plot_files;
-  if (!a.plots_dir.empty()) plot_files = pictures::WriteAutopilotPlots(plant, l.gains, a.plots_dir);
+  if (!a.plots_dir.empty()) plot_files = pictures::WriteAutopilotPlots(plant, l.gains, a.plots_dir, derivative);
   if (a.json) {
     out << record::HeadingLoopJson(l).dump(2) << "\n";
     return kOk;

@@ -3,9 +3,11 @@
 #include <cmath>
 
 #include "vesselsim/controllers/angles.hpp"
+#include "vesselsim/controllers/heading_loop.hpp"
 #include "vesselsim/controllers/heading_pid.hpp"
 #include "vesselsim/controllers/transfer_function.hpp"
 #include "vesselsim/base/units.hpp"
+#include "vesselsim/sim/firmware_board.hpp"
 
 namespace vesselsim::record {
 namespace {
@@ -67,8 +69,7 @@ nlohmann::json MissionTracker::Json(const sim::State& final_state) const {
   const std::vector<sim::MissionPoint>& mission = model_->mission;
   nlohmann::json wps = nlohmann::json::array();
   bool all = true;
-  const std::vector<controllers::MissionEvent> none;
-  const auto& events = final_state.autopilot ? final_state.autopilot->mission().events() : none;
+  const auto& events = sim::MissionEvents(final_state);
   for (std::size_t i = 0; i < mission.size(); ++i) {
     const bool reached = arrival_t_[i] >= 0;
     all = all && reached;
@@ -92,13 +93,12 @@ nlohmann::json MissionTracker::Json(const sim::State& final_state) const {
     log.push_back({{"t_s", e.t}, {"waypoint", e.waypoint < 0 ? std::string("home") : mission[static_cast<std::size_t>(e.waypoint)].name},
                    {"event", e.what}});
   }
-  const controllers::MissionPhase phase =
-      final_state.autopilot ? final_state.autopilot->mission().phase() : controllers::MissionPhase::kTransit;
+  const controllers::MissionPhase phase = sim::MissionPhaseOf(final_state);
   return {{"waypoints", wps},
           {"all_reached", all},
           {"acceptance_radius_m", model_->run.acceptance_radius_m},
           {"final_phase", controllers::ToString(phase)},
-          {"aborted", final_state.autopilot && final_state.autopilot->mission().aborted()},
+          {"aborted", sim::MissionAborted(final_state)},
           {"home_closest_approach_m", home_closest_},
           {"events", log}};
 }
@@ -117,8 +117,9 @@ nlohmann::json AutopilotJson(const sim::Model& m, const CsvTable& log) {
   // The linear prediction: first-order Nomoto plant r / N = K / (1 + T s) with the PID.
   std::optional<controllers::StepMetrics> predicted;
   if (const auto& n = m.run.nomoto_first_order) {
-    const controllers::TransferFunction closed = controllers::UnityFeedback(
-        controllers::HeadingOpenLoop({{(*n)[0]}, {(*n)[1], 1.0}}, m.heading_gains));
+    // With the derivative on the measured rate, as the autopilot (pid.hpp) and the firmware run it.
+    const controllers::TransferFunction closed = controllers::HeadingClosedLoop(
+        {{(*n)[0]}, {(*n)[1], 1.0}}, m.heading_gains, controllers::DerivativeOn::kMeasurement);
     if (closed.Stable()) {
       std::vector<double> t, y;
       controllers::StepResponse(closed, 120, 0.005, t, y);
@@ -161,7 +162,8 @@ nlohmann::json AutopilotJson(const sim::Model& m, const CsvTable& log) {
     if (predicted) {
       s["predicted"] = {{"rise_time_s", predicted->rise_time_s}, {"overshoot_pct", predicted->overshoot_pct},
                         {"settling_time_s", predicted->settling_time_s}, {"settling_band", "2 % of the step"},
-                        {"model", "first-order Nomoto of vessel.nomoto with the PID, no saturation, no noise"}};
+                        {"model", "first-order Nomoto of vessel.nomoto with the PID, derivative on the measured rate, "
+                                  "no saturation, no noise"}};
     }
     steps.push_back(s);
   }

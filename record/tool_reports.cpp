@@ -35,13 +35,15 @@ double DecayColumnToSi(const std::string& column) {
 
 ctl::TransferFunction PaperYawRatePlant() { return {{1.9103, 5.799}, {0.3037, 0.7488, -1}}; }
 
-HeadingLoopAnalysis AnalyseHeadingLoop(const ctl::TransferFunction& plant, const ctl::PidGains& gains) {
+HeadingLoopAnalysis AnalyseHeadingLoop(const ctl::TransferFunction& plant, const ctl::PidGains& gains,
+                                       ctl::DerivativeOn derivative_on) {
   HeadingLoopAnalysis l;
   l.gains = gains;
   l.plant_poles = plant.Poles();
   l.plant_stable = plant.Stable();
+  l.derivative_on = derivative_on;
   const ctl::TransferFunction open = ctl::HeadingOpenLoop(plant, gains);
-  const ctl::TransferFunction closed = ctl::UnityFeedback(open);
+  const ctl::TransferFunction closed = ctl::HeadingClosedLoop(plant, gains, derivative_on);
   l.closed_poles = closed.Poles();
   l.pole_backward_error = ctl::RootBackwardError(closed.den, l.closed_poles);
   l.stable = closed.Stable();
@@ -75,6 +77,7 @@ nlohmann::json HeadingLoopJson(const HeadingLoopAnalysis& l) {
   j["step"] = l.step ? nlohmann::json{{"rise_time_s", l.step->rise_time_s}, {"overshoot_pct", l.step->overshoot_pct},
                                       {"settling_time_s", l.step->settling_time_s}}
                      : nlohmann::json(nullptr);
+  j["derivative_on"] = ctl::ToString(l.derivative_on);
   j["gain_margin_db"] = OptionalJson(l.margins.gain_margin_db);
   j["phase_margin_deg"] = OptionalJson(l.margins.phase_margin_deg);
   return j;

@@ -9,12 +9,24 @@ function(vesselsim_test_suite name label)
   target_compile_definitions(${name} PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The panel method's cache (sim/panel_coefficients.hpp) in the build tree, never the user's.
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "VESSELSIM_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache"
-                       DISCOVERY_TIMEOUT 60)
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 vesselsim_test_suite(vesselsim_base_tests unit
   base/work_pool_test.cpp)
 target_link_libraries(vesselsim_base_tests PRIVATE vesselsim_base Threads::Threads)
+
+# The board: a GTEST_SKIP (no AVR toolchain) is reported by ctest as skipped, never as passed.
+vesselsim_test_suite(vesselsim_board_tests unit
+  board/hmc5883l_test.cpp
+  board/servo_pulse_decoder_test.cpp
+  board/uart_schedule_test.cpp
+  board/avr_board_test.cpp)
+target_link_libraries(vesselsim_board_tests PRIVATE vesselsim_board)
+target_compile_definitions(vesselsim_board_tests PRIVATE VESSELSIM_FIRMWARE_ELF="${VESSELSIM_FIRMWARE_ELF}")
+if(TARGET vesselsim_firmware)
+  add_dependencies(vesselsim_board_tests vesselsim_firmware)
+endif()
 
 vesselsim_test_suite(vesselsim_hydro_tests unit
   hydro/triangle_mesh_test.cpp
@@ -39,6 +51,7 @@ target_link_libraries(vesselsim_hydro_tests PRIVATE vesselsim_hydro)
 vesselsim_test_suite(vesselsim_controllers_tests unit
   controllers/transfer_function_test.cpp
   controllers/pid_test.cpp
+  controllers/heading_loop_test.cpp
   controllers/thrust_allocation_test.cpp
   controllers/guidance_test.cpp
   controllers/nomoto_identification_test.cpp)
@@ -76,7 +89,8 @@ vesselsim_test_suite(vesselsim_regression_tests regression
   regression/free_decay_regression_test.cpp
   regression/paper_tables_test.cpp
   regression/autopilot_regression_test.cpp
-  regression/field_day_regression_test.cpp)
+  regression/field_day_regression_test.cpp
+  regression/firmware_regression_test.cpp)
 target_link_libraries(vesselsim_regression_tests PRIVATE vesselsim_experiments)
 
 vesselsim_test_suite(vesselsim_experiments_tests regression
@@ -90,7 +104,8 @@ target_link_libraries(vesselsim_experiments_tests PRIVATE vesselsim_experiments)
 vesselsim_test_suite(vesselsim_cli_tests cli
   app/cli_test.cpp
   app/bem_command_test.cpp
-  app/sweep_command_test.cpp)
+  app/sweep_command_test.cpp
+  app/firmware_command_test.cpp)
 target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(vesselsim_cli_tests PRIVATE VESSELSIM_BINARY="$<TARGET_FILE:vesselsim>")
 add_dependencies(vesselsim_cli_tests vesselsim)
