@@ -88,6 +88,7 @@ int DoCalibrate(const CalibrateArgs& a, std::ostream& out) {
   o.fit_quadratic = !a.linear_only;
   o.fit_inertia = a.inertia;
   o.threads = CheckedJobs(a.jobs);
+  ProbeOutputFolder(OutputFolder(a.out_dir, scenario.name + "_calibration"));  // before the work: a folder that cannot be written costs nothing
   const experiments::CalibrationResult r = experiments::CalibrateDamping(scenario, measured, o);
   const RunFolder folder(a.out_dir, scenario.name + "_calibration");
   const nlohmann::json j = {{"signal", a.signal}, {"linear", r.linear}, {"quadratic", r.quadratic},

@@ -15,10 +15,12 @@
 //   here                 AddBemCommand(app, selected);  in the list below, whose order is --help's
 //   app/CMakeLists.txt   bem_command.cpp
 //
-// The work returns an exit code (command.hpp: kOk, kAbnormal, kPicturesFailed) and reports bad input
+// The work returns an exit code (command.hpp: kOk, kAbnormal, kPicturesFailed, 128 + a signal) and reports bad input
 // by throwing scenario::InputError (CommandLineError(flag, expected, found) for an option): it is
-// caught here, once, and exits 2. Output folders are a RunFolder (run_folder.hpp), created only once
-// the work succeeded, so that bad input writes nothing.
+// caught here, once, and exits 2; a file that could not be written (record::WriteError) exits 5.
+// Output folders are a RunFolder (run_folder.hpp), created only once the work succeeded, so that bad
+// input writes nothing; `run`'s is a StagedFolder (staged_folder.hpp), probed and locked before the
+// simulation, filled in a staging folder and published whole.
 #include "cli.hpp"
 
 #include <optional>
@@ -39,6 +41,7 @@
 #include "sweep_command.hpp"
 #include "validate_command.hpp"
 #include "vesselsim/analysis/decay_analysis.hpp"
+#include "vesselsim/record/atomic_file.hpp"
 #include "vesselsim/scenario/input_error.hpp"
 #include "wqi_command.hpp"
 
@@ -71,6 +74,9 @@ int RunSelected(const Command& selected, std::ostream& out, std::ostream& err) {
     return kBadInput;
   } catch (const analysis::DecayError& e) {
     return ReportBadInput(err, "decay", e.what());
+  } catch (const record::WriteError& e) {
+    err << "vesselsim: " << e.what() << " (nothing of it is published)\n";
+    return kWriteFailed;
   } catch (const std::exception& e) {
     err << "vesselsim: internal error: " << e.what() << "\n";
     return kInternal;

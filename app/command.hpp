@@ -15,6 +15,8 @@ constexpr int kInternal = 1;        // a failure of ours
 constexpr int kBadInput = 2;        // the input is wrong: nothing is written
 constexpr int kAbnormal = 3;        // the run ended early (diverged, capsized, sank): what it measured is written
 constexpr int kPicturesFailed = 4;  // the results are written; their plots or frames could not be made
+constexpr int kWriteFailed = 5;     // a result could not be written (disk full, I/O error): nothing is published
+// A run that a signal ended exits 128 + the signal (130 SIGINT, 143 SIGTERM: stop_on_signals.hpp).
 
 // The work of the one subcommand the command line named, its parsed arguments bound; empty until
 // parsing selects one. Copyable.

@@ -1,6 +1,7 @@
 #include "frames.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -44,20 +45,27 @@ pictures::FrameOptions CheckedFrameOptions(const scenario::RenderSpec& spec, con
   return o;
 }
 
-bool WriteFrames(const sim::Model& model, const record::CsvTable& log, const std::string& dir, const std::string& frames_dir,
-                 const pictures::FrameOptions& o, bool video, bool quiet, std::ostream& out, std::ostream& err) {
+bool WriteFrames(const sim::Model& model, const record::CsvTable& log, const FrameTargets& to, const pictures::FrameOptions& o,
+                 bool video, bool quiet, std::ostream& out, std::ostream& err) {
   try {
-    const int n = pictures::RenderFrames(model, log, frames_dir, o);
-    if (!quiet) out << "  wrote " << n << " frames (" << o.camera << ", " << o.width << "x" << o.height << ") to " << frames_dir << "\n";
-    if (video) {
-      std::ostringstream sink;
-      pictures::MakeVideo(frames_dir, (fs::path(dir) / "run").string(), o.fps, quiet ? sink : out);
-    }
-    return true;
+    const int n = pictures::RenderFrames(model, log, to.frames_dir, o);
+    if (!quiet) out << "  wrote " << n << " frames (" << o.camera << ", " << o.width << "x" << o.height << ") to " << to.shown_frames_dir << "\n";
   } catch (const render::RenderError& e) {
     err << "vesselsim: no frames: " << e.what() << " (the run's log and summary are written)\n";
     return false;
   }
+  if (!video) return true;
+  std::ostringstream said;  // MakeVideo's own lines name the staging paths: ours name the final ones
+  if (pictures::MakeVideo(to.frames_dir, to.video_stem, o.fps, said)) {
+    if (!quiet) out << "  wrote " << to.shown_video_stem << ".mp4 and .gif\n";
+    return true;
+  }
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {  // not installed: said, not a failure (README)
+    if (!quiet) out << "  no video: ffmpeg is not installed (apt-get install ffmpeg); the frames are in " << to.shown_frames_dir << "\n";
+    return true;
+  }
+  err << "vesselsim: no video: ffmpeg failed to make " << to.shown_video_stem << ".mp4 (the frames are written)\n";
+  return false;
 }
 
 }  // namespace vesselsim::app

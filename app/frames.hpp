@@ -27,9 +27,16 @@ void AddFrameFlags(CLI::App& cmd, FrameFlags& f);
 // before anything runs (bad input writes nothing).
 pictures::FrameOptions CheckedFrameOptions(const scenario::RenderSpec& spec, const FrameFlags& flags);
 
-// Frames into frames_dir and, with `video`, dir/run.mp4; false (with the reason on err) where
-// rendering failed.
-bool WriteFrames(const sim::Model& model, const record::CsvTable& log, const std::string& dir, const std::string& frames_dir,
-                 const pictures::FrameOptions& o, bool video, bool quiet, std::ostream& out, std::ostream& err);
+// Where a run's frames go: written into frames_dir and the video into video_stem.mp4/.gif (in a run's
+// staging folder), reported as the paths they will have (shown_*) once the folder is published.
+struct FrameTargets {
+  std::string frames_dir, video_stem;
+  std::string shown_frames_dir, shown_video_stem;
+};
+
+// Frames and, with `video`, the video (where ffmpeg is installed; its absence is said, not a failure);
+// false (with the reason on err) where rendering or ffmpeg failed.
+bool WriteFrames(const sim::Model& model, const record::CsvTable& log, const FrameTargets& to, const pictures::FrameOptions& o,
+                 bool video, bool quiet, std::ostream& out, std::ostream& err);
 
 }  // namespace vesselsim::app

@@ -55,6 +55,7 @@ int DoManoeuvre(const ManoeuvreArgs& a, std::ostream& out) {
   }
   o.approach_s = a.approach;
   o.duration_s = a.duration;
+  ProbeOutputFolder(OutputFolder(a.out_dir, scenario.name + "_" + a.type));  // before the work: a folder that cannot be written costs nothing
   const auto tests = experiments::RunManoeuvre(scenario, a.type, o);
   const RunFolder folder(a.out_dir, scenario.name + "_" + a.type);
   const nlohmann::json j = experiments::ManoeuvreJson(tests);

@@ -65,6 +65,7 @@ int DoRao(const RaoArgs& a, std::ostream& out) {
   const std::vector<double> periods = ParsePeriods(a.periods);
   if (!(a.height > 0 && a.height <= 5)) throw CommandLineError("--height", "a wave height in (0, 5] m", std::to_string(a.height));
   sim::Compile(scenario);  // bad input is reported before any run
+  ProbeOutputFolder(OutputFolder(a.out_dir, scenario.name + "_rao"));  // before the work: a folder that cannot be written costs nothing
   experiments::RaoOptions options;
   options.wave_height = a.height;
   options.threads = CheckedJobs(a.jobs);

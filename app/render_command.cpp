@@ -51,8 +51,13 @@ int DoRender(const RenderArgs& a, std::ostream& out, std::ostream& err) {
   const auto model = sim::Compile(scenario);
   const fs::path dir(a.dir);
   const record::CsvTable log = record::ReadCsv((dir / "log.csv").string());
-  const std::string frames_dir = a.out_dir.empty() ? (dir / ("frames_" + o.camera)).string() : a.out_dir;
-  return WriteFrames(*model, log, dir.string(), frames_dir, o, scenario.render.video, false, out, err) ? kOk : kPicturesFailed;
+  FrameTargets to;
+  to.frames_dir = a.out_dir.empty() ? (dir / ("frames_" + o.camera)).string() : a.out_dir;
+  // run_<camera>.mp4: never the run's own run.mp4 (issue #11), nor another camera's.
+  to.video_stem = (dir / ("run_" + o.camera)).string();
+  to.shown_frames_dir = to.frames_dir;
+  to.shown_video_stem = to.video_stem;
+  return WriteFrames(*model, log, to, o, scenario.render.video, false, out, err) ? kOk : kPicturesFailed;
 }
 
 }  // namespace vesselsim::app

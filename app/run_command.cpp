@@ -10,9 +10,13 @@
 #include "command_errors.hpp"
 #include "hydrostatics_command.hpp"
 #include "run_folder.hpp"
+#include "staged_folder.hpp"
+#include "stop_on_signals.hpp"
 #include "vesselsim/base/dof.hpp"
 #include "vesselsim/pictures/run_plots.hpp"
 #include "vesselsim/record/run.hpp"
+#include "vesselsim/record/run_manifest.hpp"
+#include "vesselsim/record/stop_request.hpp"
 #include "vesselsim/render/image.hpp"
 #include "vesselsim/scenario/scenario.hpp"
 #include "vesselsim/sim/model.hpp"
@@ -57,8 +61,20 @@ scenario::Scenario LoadWithOverrides(const RunArgs& a) {
   return s;
 }
 
-void WriteResults(const record::RunResult& r, const RunFolder& folder) {
-  for (const auto& [name, text] : record::RunFiles(r)) folder.Write(name, text);
+// Every file of the run but summary.json, which is written last (WriteSummary).
+void WriteResults(const record::RunResult& r, const StagedFolder& folder) {
+  for (const auto& [name, text] : record::RunFiles(r)) {
+    if (name != "summary.json") folder.Write(name, text);
+  }
+}
+
+// summary.json, last: it names the run and lists every other file with its size and SHA-256, so a
+// reader can check that the folder is this run's whole set.
+void WriteSummary(const record::RunResult& r, const StagedFolder& folder) {
+  nlohmann::json summary = r.summary;
+  summary["run_id"] = record::NewRunId();
+  summary["files"] = record::FileManifest(folder.staging(), "summary.json");
+  folder.Write("summary.json", summary.dump(2) + "\n");
 }
 
 // The autopilot's heading steps, the mission's waypoints and the water samples have no typed result
@@ -110,7 +126,7 @@ void PrintDecay(const sim::Model& model, const record::RunResult& r, std::ostrea
 }
 
 // The run's report: the vessel, its hydrostatics, the time taken, what it measured, the files.
-void PrintRun(const scenario::Scenario& scenario, const sim::Model& model, const record::RunResult& r, const RunFolder& folder,
+void PrintRun(const scenario::Scenario& scenario, const sim::Model& model, const record::RunResult& r, const StagedFolder& folder,
               std::ostream& out) {
   out << "vesselsim run: " << scenario.name << " (" << scenario.vessel.name << ", "
       << model.hull_B.TriangleCount() << " hull triangles, dt " << model.dt << " s)\n";
@@ -123,15 +139,15 @@ void PrintRun(const scenario::Scenario& scenario, const sim::Model& model, const
   PrintHeadingSteps(r.summary, out);
   PrintMissionAndSamples(r.summary, out);
   for (const auto& w : r.summary.value("warnings", nlohmann::json::array())) out << "  warning: " << w.get<std::string>() << "\n";
-  out << "  wrote " << folder.Path("log.csv") << "\n  wrote " << folder.Path("summary.json") << "\n";
+  out << "  wrote " << folder.FinalPath("log.csv") << "\n  wrote " << folder.FinalPath("summary.json") << "\n";
 }
 
 // DIR/plots; false (with the reason on err) where PLplot failed.
-bool WritePlots(const sim::Model& model, const record::RunResult& r, const RunFolder& folder, bool quiet, std::ostream& out,
+bool WritePlots(const sim::Model& model, const record::RunResult& r, const StagedFolder& folder, bool quiet, std::ostream& out,
                 std::ostream& err) {
   try {
     const auto files = pictures::WriteRunPlots(model, r, folder.Path("plots"));
-    if (!quiet) out << "  wrote " << files.size() << " plots to " << folder.Path("plots") << "\n";
+    if (!quiet) out << "  wrote " << files.size() << " plots to " << folder.FinalPath("plots") << "\n";
     return true;
   } catch (const render::RenderError& e) {
     err << "vesselsim: no plots: " << e.what() << "\n";
@@ -162,14 +178,23 @@ int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
   const bool frames = a.frames || scenario.render.frames;
   const pictures::FrameOptions frame_options = CheckedFrameOptions(scenario.render, a.frame);
   const auto model = sim::Compile(scenario);
-  const record::RunResult r = record::Run(model);
-  const RunFolder folder(a.out_dir, scenario.name);
+  StagedFolder folder(OutputFolder(a.out_dir, scenario.name));  // probed and locked before the simulation
+  const record::RunResult r = [&] {
+    const StopOnSignals stop_on_signals;  // Ctrl-C, SIGTERM: the run ends at its next step, what it measured is written
+    return record::Run(model);
+  }();
   WriteResults(r, folder);
   if (!a.quiet) PrintRun(scenario, *model, r, folder, out);
   bool pictures = a.no_plots || WritePlots(*model, r, folder, a.quiet, out, err);
   if (frames) {
-    pictures = WriteFrames(*model, r.log, folder.dir(), folder.Path("frames"), frame_options, scenario.render.video, a.quiet,
-                           out, err) && pictures;
+    const FrameTargets to{folder.Path("frames"), folder.Path("run"), folder.FinalPath("frames"), folder.FinalPath("run")};
+    pictures = WriteFrames(*model, r.log, to, frame_options, scenario.render.video, a.quiet, out, err) && pictures;
+  }
+  WriteSummary(r, folder);
+  folder.Publish();
+  if (r.final_state.status == sim::RunStatus::kInterrupted) {
+    err << "vesselsim: run " << r.final_state.reason << ": what it measured is in " << folder.destination() << "\n";
+    return InterruptedExitCode(record::StopSignal());
   }
   if (r.final_state.status != sim::RunStatus::kOk) {
     err << "vesselsim: run ended early: " << r.final_state.reason << "\n";

@@ -1,16 +1,38 @@
 #include "run_folder.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
+#include "command_errors.hpp"
 #include "vesselsim/record/atomic_file.hpp"
 
 namespace vesselsim::app {
 
 namespace fs = std::filesystem;
 
-RunFolder::RunFolder(const std::string& output, const std::string& default_name)
-    : dir_(output.empty() ? (fs::path("runs") / default_name).string() : output) {
-  fs::create_directories(dir_);
+std::string OutputFolder(const std::string& output, const std::string& default_name) {
+  return output.empty() ? (fs::path("runs") / default_name).string() : output;
+}
+
+void ProbeOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::path existing = fs::absolute(dir, ec).lexically_normal();
+  while (!fs::exists(fs::status(existing, ec)) && existing.has_relative_path()) existing = existing.parent_path();
+  if (!fs::is_directory(fs::status(existing, ec))) {
+    throw OutputFolderError(dir, "a folder (or a name to create one)", "'" + existing.string() + "', a file, not a folder");
+  }
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    throw OutputFolderError(dir, "a folder this user can write", "'" + existing.string() + "': " + std::strerror(errno));
+  }
+}
+
+RunFolder::RunFolder(const std::string& output, const std::string& default_name) : dir_(OutputFolder(output, default_name)) {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw record::WriteError(dir_, ec.message());
 }
 
 std::string RunFolder::Path(const std::string& name) const { return (fs::path(dir_) / name).string(); }

@@ -104,11 +104,18 @@ void RunLocally(const SweepArgs& a, const std::string& dir, const std::vector<Sw
   const std::string self = SelfExecutable();
   pool.ParallelFor(pending.size(), [&](std::size_t k) {
     const SweepRun& run = pending[k];
-    const std::string run_dir = RunDir(dir, run), log = (fs::path(run_dir) / "task.log").string();
-    fs::create_directories(run_dir);
+    // The child's log waits beside the run folder: the child publishes its folder whole (staged_folder.hpp),
+    // which would take a file of ours inside it away. It goes in once the child has ended.
+    std::string hidden_log = ".";  // appended: GCC 12 warns falsely (-Wrestrict) on "." + std::string
+    hidden_log += run.id;
+    hidden_log += ".task.log";
+    const std::string run_dir = RunDir(dir, run), pending_log = (fs::path(dir) / "runs" / hidden_log).string();
     const auto start = std::chrono::steady_clock::now();
-    const int code = RunChild({self, "sweep", a.sweep_file, "-o", dir, "--task", std::to_string(run.index), "-q"}, log);
+    const int code = RunChild({self, "sweep", a.sweep_file, "-o", dir, "--task", std::to_string(run.index), "-q"}, pending_log);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fs::create_directories(run_dir);
+    const std::string log = (fs::path(run_dir) / "task.log").string();
+    fs::rename(pending_log, log);
     std::optional<experiments::SweepOutcome> outcome = experiments::ReadSweepOutcome(run_dir, run);
     if (!outcome) {  // it died before saying how it ended
       outcome = experiments::SweepOutcome{experiments::SweepStatusOfExitCode(code), code, "the run's process ended without an outcome:\n" + LogTail(log)};

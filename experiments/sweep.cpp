@@ -151,6 +151,7 @@ std::string SweepStatusOfExitCode(int code) {
     case 3: return "ended_early";
     case 4: return "pictures_failed";
     case 1: return "failed";
+    case 130: case 143: return "interrupted";  // SIGINT, SIGTERM: the run wrote what it measured (128 + the signal)
     default: return code > 128 ? "crashed" : "failed";
   }
 }

@@ -3,6 +3,8 @@
 add_library(vesselsim_record
   csv_table.cpp
   atomic_file.cpp
+  stop_request.cpp
+  run_manifest.cpp
   nmea.cpp
   autopilot_report.cpp
   sampling_report.cpp
@@ -18,3 +20,6 @@ find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(LIBCSV_LIBRARY csv REQUIRED)
 target_include_directories(vesselsim_record PRIVATE ${LIBCSV_INCLUDE_DIR})
 target_link_libraries(vesselsim_record PRIVATE ${LIBCSV_LIBRARY})
+# OpenSSL's libcrypto (Debian libssl-dev): the SHA-256 of every file summary.json lists (run_manifest.cpp).
+pkg_check_modules(LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)
+target_link_libraries(vesselsim_record PRIVATE PkgConfig::LIBCRYPTO)

@@ -8,6 +8,7 @@
 #include "vesselsim/analysis/response_analysis.hpp"
 #include "vesselsim/record/nmea.hpp"
 #include "vesselsim/record/sampling_report.hpp"
+#include "vesselsim/record/stop_request.hpp"
 #include "vesselsim/sim/simulator.hpp"
 #include "vesselsim/base/units.hpp"
 
@@ -223,7 +224,7 @@ struct Recorders {
   ResponseRecord response;
 };
 
-// Steps to the end or until the state goes bad, logging every log_every steps.
+// Steps to the end, until the state goes bad or until a stop is requested, logging every log_every steps.
 sim::State StepToTheEnd(sim::Simulator& sim, const sim::Model& m, RunResult& r, Recorders& rec) {
   sim::State s = sim.InitialState();
   sim::StepForces forces;
@@ -232,6 +233,11 @@ sim::State StepToTheEnd(sim::Simulator& sim, const sim::Model& m, RunResult& r, 
   const bool waves = !m.waves->IsCalm();
   const bool mission = m.autopilot && m.autopilot->mode == controllers::AutopilotMode::kMission;
   while (s.step < m.steps && s.status == sim::RunStatus::kOk) {
+    if (const int signal = StopSignal()) {  // a request to stop (stop_request.hpp): end here, keep what was measured
+      s.status = sim::RunStatus::kInterrupted;
+      s.reason = std::string("interrupted by ") + SignalName(signal) + " at t = " + std::to_string(s.t) + " s";
+      break;
+    }
     forces = sim.Step(s);
     if (mission) rec.tracker.Add(s);
     if (m.run.nmea) rec.nmea.Sample(s);

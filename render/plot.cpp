@@ -7,6 +7,7 @@
 
 #include <plplot.h>
 
+#include "vesselsim/base/unique_name.hpp"
 #include "vesselsim/render/image.hpp"
 
 namespace vesselsim::render {
@@ -172,7 +173,7 @@ void WritePlot(const std::string& path, const std::vector<Panel>& panels, int wi
   const std::filesystem::path target(path);
   std::string hidden = ".";
   hidden += target.filename().string();
-  hidden += ".tmp.png";
+  hidden += ".tmp" + base::UniqueSuffix() + ".png";  // unique: two runs into one folder once shared a fixed name
   const std::filesystem::path temp = target.parent_path() / hidden;
   {
     std::lock_guard<std::mutex> lock(plplot_mutex);
@@ -190,7 +191,17 @@ void WritePlot(const std::string& path, const std::vector<Panel>& panels, int wi
     plend1();
   }
   if (!std::filesystem::exists(temp)) throw RenderError("PLplot did not write '" + path + "' (is plplot-driver-cairo installed?)");
-  std::filesystem::rename(temp, target);
+  // PLplot does not report a failed write (issue #11: a full disk cut a plot at 4,096 bytes and the run
+  // exited 0): the file is decoded whole before it takes the target's name.
+  std::error_code ec;
+  try {
+    ReadPng(temp.string());
+  } catch (const RenderError&) {
+    std::filesystem::remove(temp, ec);
+    throw RenderError("PLplot could not write '" + path + "' whole (is the disk full?)");
+  }
+  std::filesystem::rename(temp, target, ec);
+  if (ec) throw RenderError("cannot write '" + path + "': " + ec.message());
 }
 
 }  // namespace vesselsim::render

@@ -1,9 +1,12 @@
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
 #include <png.h>
 
+#include "vesselsim/base/unique_name.hpp"
 #include "vesselsim/render/image.hpp"
 
 namespace vesselsim::render {
@@ -14,17 +17,27 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
+// The temporary file, removed unless it was renamed onto its target.
+struct TemporaryFile {
+  std::filesystem::path path;
+  bool kept = false;
+  ~TemporaryFile() {
+    std::error_code ignored;
+    if (!kept) std::filesystem::remove(path, ignored);
+  }
+};
+
 }  // namespace
 
 void WritePng(const std::string& path, const Image& image, int compression) {
   const std::filesystem::path target(path);
   std::string hidden = ".";  // built in steps: GCC 12 warns falsely (-Wrestrict) on "." + std::string
   hidden += target.filename().string();
-  hidden += ".tmp";
-  const std::filesystem::path temp = target.parent_path() / hidden;
+  hidden += ".tmp" + base::UniqueSuffix();
+  TemporaryFile temp{target.parent_path() / hidden};
   {
-    File f(std::fopen(temp.c_str(), "wb"));
-    if (!f) throw RenderError("cannot write '" + temp.string() + "'");
+    File f(std::fopen(temp.path.c_str(), "wb"));
+    if (!f) throw RenderError("cannot write '" + path + "': " + std::strerror(errno));
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!png || !info) throw RenderError("libpng: out of memory");
@@ -41,8 +54,15 @@ void WritePng(const std::string& path, const Image& image, int compression) {
     for (int y = 0; y < image.height; ++y) png_write_row(png, const_cast<png_bytep>(image.At(0, y)));
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
+    // stdio buffers: a full disk shows only at the flush or the close (issue #11: a PNG cut at 4,096 bytes).
+    const bool written = std::fflush(f.get()) == 0 && !std::ferror(f.get());
+    const int error = errno;
+    if (std::fclose(f.release()) != 0 || !written) throw RenderError("cannot write '" + path + "': " + std::strerror(written ? errno : error));
   }
-  std::filesystem::rename(temp, target);
+  std::error_code ec;
+  std::filesystem::rename(temp.path, target, ec);
+  if (ec) throw RenderError("cannot write '" + path + "': " + ec.message());
+  temp.kept = true;
 }
 
 Image ReadPng(const std::string& path) {

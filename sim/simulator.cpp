@@ -16,6 +16,7 @@ const char* ToString(RunStatus s) {
     case RunStatus::kDiverged: return "diverged";
     case RunStatus::kCapsized: return "capsized";
     case RunStatus::kSank: return "sank";
+    case RunStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
 }

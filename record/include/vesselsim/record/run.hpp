@@ -36,7 +36,8 @@ std::vector<std::string> LogColumns(const sim::Model& model);
 // where the run made them.
 std::vector<std::pair<std::string, std::string>> RunFiles(const RunResult& result);
 
-// Runs to the end or until the state goes bad (status in the result).
+// Runs to the end, until the state goes bad or until a stop is requested (stop_request.hpp: status
+// `interrupted`); the status is in the result.
 RunResult Run(const std::shared_ptr<const sim::Model>& model);
 
 // The decay analysis of a logged signal (heave, roll or pitch) with the model's inertia and its

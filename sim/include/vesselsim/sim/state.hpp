@@ -15,7 +15,8 @@
 
 namespace vesselsim::sim {
 
-enum class RunStatus { kOk, kDiverged, kCapsized, kSank };
+// kInterrupted: the run driver stopped it on request (a signal), not the physics.
+enum class RunStatus { kOk, kDiverged, kCapsized, kSank, kInterrupted };
 const char* ToString(RunStatus s);
 
 // The sensors' memory: their random stream, the GPS error's slow part, and the latest readings
