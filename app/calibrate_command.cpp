@@ -8,6 +8,7 @@
 
 #include "command_errors.hpp"
 #include "jobs_option.hpp"
+#include "progress_line.hpp"
 #include "run_folder.hpp"
 #include "vesselsim/experiments/damping_calibration.hpp"
 #include "vesselsim/record/csv_table.hpp"
@@ -77,10 +78,10 @@ void AddCalibrateCommand(CLI::App& app, Command& selected) {
   cmd->add_option("-o,--output", a->out_dir, "output folder (default runs/<scenario name>_calibration)");
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing on success");
   AddJobsOption(*cmd, a->jobs);
-  SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream&) { return DoCalibrate(*a, out); });
+  SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream& err) { return DoCalibrate(*a, out, err); });
 }
 
-int DoCalibrate(const CalibrateArgs& a, std::ostream& out) {
+int DoCalibrate(const CalibrateArgs& a, std::ostream& out, std::ostream& err) {
   const scenario::Scenario scenario = scenario::LoadScenario(a.scenario);
   const experiments::MeasuredDecay measured = ReadMeasured(a);
   experiments::CalibrationOptions o;
@@ -89,7 +90,11 @@ int DoCalibrate(const CalibrateArgs& a, std::ostream& out) {
   o.fit_inertia = a.inertia;
   o.threads = CheckedJobs(a.jobs);
   ProbeOutputFolder(OutputFolder(a.out_dir, scenario.name + "_calibration"));  // before the work: a folder that cannot be written costs nothing
-  const experiments::CalibrationResult r = experiments::CalibrateDamping(scenario, measured, o);
+  const experiments::CalibrationResult r = [&] {
+    ProgressLine progress(err, "calibrate", "trial runs at most", !a.quiet);
+    o.progress = [&](std::size_t done, std::size_t total) { progress.Update(static_cast<double>(done), static_cast<double>(total)); };
+    return experiments::CalibrateDamping(scenario, measured, o);
+  }();
   const RunFolder folder(a.out_dir, scenario.name + "_calibration");
   const nlohmann::json j = {{"signal", a.signal}, {"linear", r.linear}, {"quadratic", r.quadratic},
                             {"added_inertia", r.added_inertia}, {"initial_misfit", r.initial_misfit},

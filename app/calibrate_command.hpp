@@ -17,6 +17,6 @@ struct CalibrateArgs {
 
 void AddCalibrateCommand(CLI::App& app, Command& selected);
 
-int DoCalibrate(const CalibrateArgs& a, std::ostream& out);
+int DoCalibrate(const CalibrateArgs& a, std::ostream& out, std::ostream& err);  // err: the progress line
 
 }  // namespace vesselsim::app

@@ -8,6 +8,7 @@
 
 #include "command_errors.hpp"
 #include "number_list.hpp"
+#include "progress_line.hpp"
 #include "run_folder.hpp"
 #include "vesselsim/experiments/manoeuvre.hpp"
 #include "vesselsim/scenario/scenario.hpp"
@@ -41,10 +42,10 @@ void AddManoeuvreCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--duration", a->duration, "duration after the approach [s]")->check(CLI::Range(5.0, 36000.0));
   cmd->add_option("-o,--output", a->out_dir, "output folder (default runs/<scenario name>_<type>)");
   cmd->add_flag("--json", a->json, "print JSON");
-  SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream&) { return DoManoeuvre(*a, out); });
+  SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream& err) { return DoManoeuvre(*a, out, err); });
 }
 
-int DoManoeuvre(const ManoeuvreArgs& a, std::ostream& out) {
+int DoManoeuvre(const ManoeuvreArgs& a, std::ostream& out, std::ostream& err) {
   const scenario::Scenario scenario = scenario::LoadScenario(a.scenario);
   experiments::ManoeuvreOptions o;
   if (!a.angles.empty()) {
@@ -56,7 +57,11 @@ int DoManoeuvre(const ManoeuvreArgs& a, std::ostream& out) {
   o.approach_s = a.approach;
   o.duration_s = a.duration;
   ProbeOutputFolder(OutputFolder(a.out_dir, scenario.name + "_" + a.type));  // before the work: a folder that cannot be written costs nothing
-  const auto tests = experiments::RunManoeuvre(scenario, a.type, o);
+  const auto tests = [&] {
+    ProgressLine progress(err, "manoeuvre", "tests", true);
+    o.progress = [&](std::size_t done, std::size_t total) { progress.Update(static_cast<double>(done), static_cast<double>(total)); };
+    return experiments::RunManoeuvre(scenario, a.type, o);
+  }();
   const RunFolder folder(a.out_dir, scenario.name + "_" + a.type);
   const nlohmann::json j = experiments::ManoeuvreJson(tests);
   for (std::size_t i = 0; i < tests.size(); ++i) folder.Write("log_" + std::to_string(i + 1) + ".csv", tests[i].run.log.ToText());

@@ -17,6 +17,6 @@ struct ManoeuvreArgs {
 
 void AddManoeuvreCommand(CLI::App& app, Command& selected);
 
-int DoManoeuvre(const ManoeuvreArgs& a, std::ostream& out);
+int DoManoeuvre(const ManoeuvreArgs& a, std::ostream& out, std::ostream& err);  // err: the progress line
 
 }  // namespace vesselsim::app

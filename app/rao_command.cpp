@@ -9,6 +9,7 @@
 
 #include "command_errors.hpp"
 #include "jobs_option.hpp"
+#include "progress_line.hpp"
 #include "run_folder.hpp"
 #include "vesselsim/experiments/rao_sweep.hpp"
 #include "vesselsim/scenario/scenario.hpp"
@@ -57,10 +58,10 @@ void AddRaoCommand(CLI::App& app, Command& selected) {
   cmd->add_option("-o,--output", a->out_dir, "output folder (default runs/<scenario name>_rao)");
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing on success");
   AddJobsOption(*cmd, a->jobs);
-  SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream&) { return DoRao(*a, out); });
+  SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream& err) { return DoRao(*a, out, err); });
 }
 
-int DoRao(const RaoArgs& a, std::ostream& out) {
+int DoRao(const RaoArgs& a, std::ostream& out, std::ostream& err) {
   const scenario::Scenario scenario = scenario::LoadScenario(a.scenario);
   const std::vector<double> periods = ParsePeriods(a.periods);
   if (!(a.height > 0 && a.height <= 5)) throw CommandLineError("--height", "a wave height in (0, 5] m", std::to_string(a.height));
@@ -69,7 +70,11 @@ int DoRao(const RaoArgs& a, std::ostream& out) {
   experiments::RaoOptions options;
   options.wave_height = a.height;
   options.threads = CheckedJobs(a.jobs);
-  const auto rows = experiments::RaoSweep(scenario, periods, options);
+  const auto rows = [&] {
+    ProgressLine progress(err, "rao", "periods", !a.quiet);
+    options.progress = [&](std::size_t done, std::size_t total) { progress.Update(static_cast<double>(done), static_cast<double>(total)); };
+    return experiments::RaoSweep(scenario, periods, options);
+  }();
   const RunFolder folder(a.out_dir, scenario.name + "_rao");
   folder.Write("rao.csv", experiments::RaoTable(rows).ToText());
   folder.Write("rao.json", experiments::RaoJson(rows).dump(2) + "\n");

@@ -17,6 +17,6 @@ struct RaoArgs {
 
 void AddRaoCommand(CLI::App& app, Command& selected);
 
-int DoRao(const RaoArgs& a, std::ostream& out);
+int DoRao(const RaoArgs& a, std::ostream& out, std::ostream& err);  // err: the progress line
 
 }  // namespace vesselsim::app

@@ -1,5 +1,6 @@
 #include "run_command.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <memory>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "command_errors.hpp"
 #include "hydrostatics_command.hpp"
 #include "run_folder.hpp"
+#include "progress_line.hpp"
 #include "staged_folder.hpp"
 #include "stop_on_signals.hpp"
 #include "vesselsim/base/dof.hpp"
@@ -61,11 +63,34 @@ scenario::Scenario LoadWithOverrides(const RunArgs& a) {
   return s;
 }
 
-// Every file of the run but summary.json, which is written last (WriteSummary).
+// Every file of the run but log.csv, streamed as the run went, and summary.json, written last
+// (WriteSummary).
 void WriteResults(const record::RunResult& r, const StagedFolder& folder) {
   for (const auto& [name, text] : record::RunFiles(r)) {
-    if (name != "summary.json") folder.Write(name, text);
+    if (name != "summary.json" && name != "log.csv") folder.Write(name, text);
   }
+}
+
+// The run, its log streamed into the staging folder and not kept in memory, a progress line on a
+// terminal, Ctrl-C and SIGTERM ending it at the next step.
+record::RunResult RunStreamed(const std::shared_ptr<const sim::Model>& model, const StagedFolder& folder, bool quiet,
+                              std::ostream& err) {
+  ProgressLine progress(err, "run", "s", !quiet);
+  record::RunOptions options;
+  options.log_path = folder.Path("log.csv");
+  options.keep_log_rows = false;
+  const double duration = static_cast<double>(model->steps) * model->dt;
+  if (progress.shown()) options.progress = [&](const sim::State& s) { progress.Update(s.t, duration); };
+  const StopOnSignals stop_on_signals;  // Ctrl-C, SIGTERM: the run ends at its next step, what it measured is written
+  return record::Run(model, options);
+}
+
+// The log read back for the plots and frames, thinned to what they can show (kLogRowsForPictures
+// rows, or four a frame), so that pictures of a run of any length fit in memory.
+void ReadLogForPictures(record::RunResult& r, const StagedFolder& folder, bool frames, double fps) {
+  constexpr std::size_t kLogRowsForPictures = 20000;
+  const std::size_t for_frames = frames ? static_cast<std::size_t>(4 * fps * r.final_state.t) + 2 : 0;
+  r.log = record::ReadCsvThinned(folder.Path("log.csv"), std::max(kLogRowsForPictures, for_frames));
 }
 
 // summary.json, last: it names the run and lists every other file with its size and SHA-256, so a
@@ -179,11 +204,9 @@ int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
   const pictures::FrameOptions frame_options = CheckedFrameOptions(scenario.render, a.frame);
   const auto model = sim::Compile(scenario);
   StagedFolder folder(OutputFolder(a.out_dir, scenario.name));  // probed and locked before the simulation
-  const record::RunResult r = [&] {
-    const StopOnSignals stop_on_signals;  // Ctrl-C, SIGTERM: the run ends at its next step, what it measured is written
-    return record::Run(model);
-  }();
+  record::RunResult r = RunStreamed(model, folder, a.quiet, err);
   WriteResults(r, folder);
+  if (!a.no_plots || frames) ReadLogForPictures(r, folder, frames, frame_options.fps);
   if (!a.quiet) PrintRun(scenario, *model, r, folder, out);
   bool pictures = a.no_plots || WritePlots(*model, r, folder, a.quiet, out, err);
   if (frames) {

@@ -15,6 +15,7 @@
 #include "child_process.hpp"
 #include "command_errors.hpp"
 #include "jobs_option.hpp"
+#include "progress_line.hpp"
 #include "run_command.hpp"
 #include "vesselsim/base/work_pool.hpp"
 #include "vesselsim/experiments/sweep.hpp"
@@ -97,9 +98,10 @@ std::string LogTail(const std::string& path) {
 
 // The pending runs, `jobs` child processes at a time, each reported as it ends.
 void RunLocally(const SweepArgs& a, const std::string& dir, const std::vector<SweepRun>& pending, std::size_t total,
-               std::ostream& out) {
+               std::ostream& out, std::ostream& err) {
   std::mutex print;
   std::size_t done = 0;
+  ProgressLine progress(err, "sweep", "runs", !a.quiet);
   base::WorkPool pool(CheckedJobs(a.jobs));
   const std::string self = SelfExecutable();
   pool.ParallelFor(pending.size(), [&](std::size_t k) {
@@ -124,8 +126,10 @@ void RunLocally(const SweepArgs& a, const std::string& dir, const std::vector<Sw
     const std::lock_guard<std::mutex> lock(print);
     ++done;
     if (!a.quiet) {
+      progress.Clear();  // the run's line goes where the progress line was, which is drawn again below it
       out << "  [" << done << "/" << pending.size() << "] run " << run.id << " (" << run.index + 1 << " of " << total << "): "
           << outcome->status << ", " << std::setprecision(3) << seconds << " s\n" << std::flush;
+      progress.Update(static_cast<double>(done), static_cast<double>(pending.size()));
     }
   });
 }
@@ -260,7 +264,7 @@ int DoSweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
         << runs.size() - pending.size() << " done before, " << pending.size() << " to run\n";
   }
   if (a.slurm) return pending.empty() ? Collect(dir, "", a.quiet, out, err) : SubmitToSlurm(a, spec, dir, pending, out, err);
-  RunLocally(a, dir, pending, runs.size(), out);
+  RunLocally(a, dir, pending, runs.size(), out, err);
   return Collect(dir, "", a.quiet, out, err);
 }
 

@@ -1,5 +1,6 @@
 #include "vesselsim/experiments/damping_calibration.hpp"
 
+#include <atomic>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -143,8 +144,11 @@ MeasuredDecay FromTableRow(int cycles, double first, double last, double elapsed
 
 CalibrationResult CalibrateDamping(const scenario::Scenario& scenario, const MeasuredDecay& measured, const CalibrationOptions& o) {
   const FitSetup fit = Prepare(scenario, measured, o);
+  std::atomic<std::size_t> runs{0};
   const auto misfit = [&](const std::vector<double>& x) {
-    return Misfit(TrialScenario(scenario, fit, Full(fit, x), o.fit_inertia), measured, fit, o.fit_inertia);
+    const double value = Misfit(TrialScenario(scenario, fit, Full(fit, x), o.fit_inertia), measured, fit, o.fit_inertia);
+    if (o.progress) o.progress(++runs, static_cast<std::size_t>(o.max_runs));
+    return value;
   };
   analysis::NelderMeadOptions nm;
   nm.function_tolerance = 1e-7;                                 // relative misfit; a trial costs a whole run

@@ -143,6 +143,7 @@ std::vector<ManoeuvreTest> RunManoeuvre(const scenario::Scenario& scenario, cons
     const std::string kind = type == "zigzag" ? "zigzag" : "step";
     const scenario::Scenario s = ManoeuvreScenario(scenario, kind, z, z, o);
     test.run = record::Run(sim::Compile(s));
+    if (o.progress) o.progress(tests.size() + 1, angles.size());
     const Track k = ReadTrack(test.run.log, o.approach_s);
     std::ostringstream name;
     name << z;

@@ -1,5 +1,6 @@
 #include "vesselsim/experiments/rao_sweep.hpp"
 
+#include <atomic>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -84,7 +85,11 @@ Harmonic FitHarmonic(const std::vector<double>& t, const std::vector<double>& x,
 std::vector<RaoRow> RaoSweep(const scenario::Scenario& base, const std::vector<double>& periods, const RaoOptions& o) {
   std::vector<RaoRow> rows(periods.size());
   base::WorkPool pool(o.threads);
-  pool.ParallelFor(periods.size(), [&](std::size_t i) { rows[i] = RunOnePeriod(base, periods[i], o); });
+  std::atomic<std::size_t> done{0};
+  pool.ParallelFor(periods.size(), [&](std::size_t i) {
+    rows[i] = RunOnePeriod(base, periods[i], o);
+    if (o.progress) o.progress(++done, periods.size());
+  });
   return rows;
 }
 

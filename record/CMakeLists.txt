@@ -5,6 +5,7 @@ add_library(vesselsim_record
   atomic_file.cpp
   stop_request.cpp
   run_manifest.cpp
+  streamed_file.cpp
   nmea.cpp
   autopilot_report.cpp
   sampling_report.cpp

@@ -1,14 +1,12 @@
 #include "vesselsim/record/atomic_file.hpp"
 
-#include <fcntl.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <system_error>
 
 #include "vesselsim/base/unique_name.hpp"
+#include "vesselsim/record/streamed_file.hpp"
 
 namespace vesselsim::record {
 
@@ -16,23 +14,13 @@ WriteError::WriteError(const std::string& path, const std::string& cause)
     : std::runtime_error("cannot write '" + path + "': " + cause), path_(path) {}
 
 void WriteFileChecked(const std::string& path, const std::string& content) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw WriteError(path, std::strerror(errno));
-  const auto fail = [&](int error) {
-    ::close(fd);
-    ::unlink(path.c_str());
-    throw WriteError(path, std::strerror(error));
-  };
-  for (std::size_t done = 0; done < content.size();) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) fail(n < 0 ? errno : ENOSPC);
-    done += static_cast<std::size_t>(n);
-  }
-  if (::close(fd) != 0) {
-    const int error = errno;
-    ::unlink(path.c_str());
-    throw WriteError(path, std::strerror(error));
+  StreamedFile file(path);  // throws before anything is created
+  try {
+    file.Append(content);
+    file.Close();
+  } catch (const WriteError&) {
+    ::unlink(path.c_str());  // a file cut short must not stay
+    throw;
   }
 }
 

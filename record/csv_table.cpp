@@ -107,19 +107,28 @@ std::vector<double> CsvTable::Column(int index) const {
   return out;
 }
 
+void AppendCsvHeader(const std::vector<std::string>& columns, std::string& out) {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i) out += ',';
+    out += columns[i];
+  }
+  out += '\n';
+}
+
+void AppendCsvRow(const std::vector<double>& row, std::string& out) {
+  char buffer[32];
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    std::snprintf(buffer, sizeof buffer, "%.10g", row[i]);
+    if (i) out += ',';
+    out += buffer;
+  }
+  out += '\n';
+}
+
 std::string CsvTable::ToText() const {
   std::string out;
-  for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
-  out += '\n';
-  char buffer[32];
-  for (const auto& r : rows) {
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      std::snprintf(buffer, sizeof buffer, "%.10g", r[i]);
-      if (i) out += ',';
-      out += buffer;
-    }
-    out += '\n';
-  }
+  AppendCsvHeader(columns, out);
+  for (const auto& r : rows) AppendCsvRow(r, out);
   return out;
 }
 
@@ -151,6 +160,24 @@ CsvTable ParseCsv(const std::string& text, const std::string& path) {
   }
   if (!problems.empty()) throw scenario::InputError(problems);
   return t;
+}
+
+CsvTable ReadCsvThinned(const std::string& path, std::size_t max_rows) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw scenario::InputError({{{path, 0, 0, ""}, "a readable CSV file", "it cannot be opened", {}}});
+  std::size_t lines = 0;
+  std::string line;
+  while (std::getline(in, line)) ++lines;
+  const std::size_t rows = lines > 0 ? lines - 1 : 0, every = std::max<std::size_t>(1, (rows + max_rows - 1) / std::max<std::size_t>(1, max_rows));
+  in.clear();
+  in.seekg(0);
+  std::string kept;  // the header, every k-th row and the last, parsed as one CSV text
+  std::getline(in, kept);
+  kept += '\n';
+  for (std::size_t i = 0; std::getline(in, line); ++i) {
+    if (i % every == 0 || i + 1 == rows) kept += line + '\n';
+  }
+  return ParseCsv(kept, path);
 }
 
 CsvTable ReadCsv(const std::string& path) {

@@ -1,6 +1,8 @@
 #include "vesselsim/record/run.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <filesystem>
 #include <cmath>
 
@@ -9,6 +11,7 @@
 #include "vesselsim/record/nmea.hpp"
 #include "vesselsim/record/sampling_report.hpp"
 #include "vesselsim/record/stop_request.hpp"
+#include "vesselsim/record/streamed_file.hpp"
 #include "vesselsim/sim/simulator.hpp"
 #include "vesselsim/base/units.hpp"
 
@@ -215,6 +218,56 @@ nlohmann::json HydrostaticsJson(const sim::Model& m) {
 
 namespace {
 
+// The log as the run goes: every row into the streamed file and/or the kept table; without the kept
+// rows, the few columns the analyses read (AnalyseLoggedDecay, AutopilotJson) in a table of their own.
+class LogRecorder {
+ public:
+  LogRecorder(const sim::Model& m, const RunOptions& o, CsvTable& log) : log_(log), keep_(o.keep_log_rows) {
+    log_.columns = LogColumns(m);
+    if (!o.log_path.empty()) {
+      file_.emplace(o.log_path);
+      AppendCsvHeader(log_.columns, file_->buffer());
+    }
+    if (keep_) return;
+    std::vector<std::string> wanted = {"t_s", "yaw_deg"};
+    if (m.run.decay) wanted.push_back(*m.run.decay == base::Dof::kHeave ? "heave_m" : std::string(base::Name(*m.run.decay)) + "_deg");
+    for (const std::string& c : wanted) {
+      const int i = log_.Find(c);
+      if (i >= 0 && std::find(analysed_.columns.begin(), analysed_.columns.end(), c) == analysed_.columns.end()) {
+        analysed_.columns.push_back(c);
+        picked_.push_back(static_cast<std::size_t>(i));
+      }
+    }
+  }
+
+  void Add(std::vector<double> row) {
+    if (file_) {
+      AppendCsvRow(row, file_->buffer());
+      file_->Flushed();
+    }
+    if (keep_) {
+      log_.rows.push_back(std::move(row));
+      return;
+    }
+    std::vector<double> few;
+    few.reserve(picked_.size());
+    for (std::size_t i : picked_) few.push_back(row[i]);
+    analysed_.rows.push_back(std::move(few));
+  }
+
+  void Close() {
+    if (file_) file_->Close();
+  }
+  const CsvTable& analysed() const { return keep_ ? log_ : analysed_; }
+
+ private:
+  CsvTable& log_;
+  bool keep_;
+  std::optional<StreamedFile> file_;
+  CsvTable analysed_;
+  std::vector<std::size_t> picked_;
+};
+
 // What a run samples beside the log: the mission judged on the true track, the NMEA output and the
 // response series of a wave run.
 struct Recorders {
@@ -225,11 +278,12 @@ struct Recorders {
 };
 
 // Steps to the end, until the state goes bad or until a stop is requested, logging every log_every steps.
-sim::State StepToTheEnd(sim::Simulator& sim, const sim::Model& m, RunResult& r, Recorders& rec) {
+sim::State StepToTheEnd(sim::Simulator& sim, const sim::Model& m, const RunOptions& o, LogRecorder& log, Recorders& rec) {
   sim::State s = sim.InitialState();
   sim::StepForces forces;
   sim.Acceleration(s, &forces);
-  r.log.rows.push_back(FullLogRow(m, s, forces));
+  log.Add(FullLogRow(m, s, forces));
+  auto next_report = std::chrono::steady_clock::now();
   const bool waves = !m.waves->IsCalm();
   const bool mission = m.autopilot && m.autopilot->mode == controllers::AutopilotMode::kMission;
   while (s.step < m.steps && s.status == sim::RunStatus::kOk) {
@@ -239,10 +293,20 @@ sim::State StepToTheEnd(sim::Simulator& sim, const sim::Model& m, RunResult& r, 
       break;
     }
     forces = sim.Step(s);
+    if (o.progress && (s.step & 255) == 0 && std::chrono::steady_clock::now() >= next_report) {
+      o.progress(s);
+      next_report = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+    }
     if (mission) rec.tracker.Add(s);
     if (m.run.nmea) rec.nmea.Sample(s);
+    const bool mission_over = m.run.stop_when_mission_done && (s.autopilot_output.phase == controllers::MissionPhase::kDone ||
+                                                             s.autopilot_output.phase == controllers::MissionPhase::kAborted);
+    if (mission_over && s.status == sim::RunStatus::kOk) {  // simulation.stop: mission_done; its last state logged
+      log.Add(FullLogRow(m, s, forces));
+      break;
+    }
     if (s.status != sim::RunStatus::kOk || s.step % m.log_every != 0) continue;
-    r.log.rows.push_back(FullLogRow(m, s, forces));
+    log.Add(FullLogRow(m, s, forces));
     if (waves && s.t >= m.run.response_from_s) rec.response.Add(m, s, sim.Acceleration(s));
   }
   return s;
@@ -255,6 +319,7 @@ void SummariseVessel(const sim::Model& m, const sim::State& s, const RunResult& 
   j["status"] = s.status == sim::RunStatus::kOk ? "ok" : sim::ToString(s.status);
   if (!s.reason.empty()) j["reason"] = s.reason;
   j["sim_time_s"] = s.t;
+  j["ended_by"] = s.status != sim::RunStatus::kOk ? "status" : (s.step < m.steps ? "mission_done" : "duration");
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.wall_time_s > 0 ? s.t / r.wall_time_s : 0.0;
   j["steps"] = s.step;
@@ -327,19 +392,20 @@ std::vector<std::pair<std::string, std::string>> RunFiles(const RunResult& r) {
   return files;
 }
 
-RunResult Run(const std::shared_ptr<const sim::Model>& model) {
+RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& options) {
   sim::Simulator sim(model);
   const sim::Model& m = *model;
   RunResult r;
-  r.log.columns = LogColumns(m);
+  LogRecorder log(m, options, r.log);
   Recorders rec(m);
   const auto start = std::chrono::steady_clock::now();
-  const sim::State s = StepToTheEnd(sim, m, r, rec);
+  const sim::State s = StepToTheEnd(sim, m, options, log, rec);
+  log.Close();
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.final_state = s;
   if (m.run.decay) {
     try {
-      r.decay = AnalyseLoggedDecay(m, r.log, *m.run.decay, m.run.skip_cycles);
+      r.decay = AnalyseLoggedDecay(m, log.analysed(), *m.run.decay, m.run.skip_cycles);
     } catch (const analysis::DecayError& e) {
       r.decay_error = e.what();
     }
@@ -356,7 +422,7 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model) {
                        {"tolerance_m", m.wave_model_tolerance_m}};
   }
   if (!r.decay_error.empty()) j["decay_error"] = r.decay_error;
-  if (m.autopilot) j["autopilot"] = AutopilotJson(m, r.log);
+  if (m.autopilot) j["autopilot"] = AutopilotJson(m, log.analysed());
   if (m.autopilot && m.autopilot->mode == controllers::AutopilotMode::kMission) j["mission"] = rec.tracker.Json(s);
   if (m.run.sampling) SummariseSampling(m, s, rec.nmea, r);
   const Vec3 euler = hydro::EulerFromRotation(s.q_NB.toRotationMatrix()) * kRadToDeg;

@@ -743,9 +743,11 @@ InitialSpec ReadInitial(YamlReader& i) {
 }
 
 // The step's mark is kept for the sensor-rate checks in Compile.
-SimulationSpec ReadSimulation(YamlReader& sim, SourceMark& dt_mark) {
+SimulationSpec ReadSimulation(YamlReader& sim, SourceMark& dt_mark, SourceMark& stop_mark) {
   SimulationSpec spec;
   dt_mark = sim.MarkOf("dt_s");
+  stop_mark = sim.MarkOf("stop");
+  spec.stop_when_mission_done = sim.Choice("stop", {"duration", "mission_done"}, "duration") == "mission_done";
   spec.dt = sim.Number("dt_s", {0, 0.1, true, false}, spec.dt);
   spec.duration = sim.Number("duration_s", Range::Positive(1e7), spec.duration);
   spec.seed = static_cast<std::uint64_t>(sim.Number("seed", Range::Between(0, 9.007199254740992e15), 1));
@@ -865,10 +867,14 @@ Scenario LoadScenarioFromString(const std::string& text, const std::string& path
   s.vessel = ReadVessel(vessel);
   if (auto e = top.Map("environment")) s.environment = ReadEnvironment(*e);
   if (auto i = top.Map("initial")) s.initial = ReadInitial(*i);
-  if (auto sim = top.Map("simulation")) s.simulation = ReadSimulation(*sim, s.dt_mark);
+  if (auto sim = top.Map("simulation")) s.simulation = ReadSimulation(*sim, s.dt_mark, s.stop_mark);
   if (auto o = top.Map("outputs")) s.output = ReadOutputs(*o, s.log_rate_mark);
   if (auto a = top.Map("analysis")) s.analysis = ReadAnalysis(*a);
   if (auto a = top.Map("autopilot")) s.autopilot = ReadAutopilot(*a, s.vessel, s.environment.origin);
+  if (s.simulation.stop_when_mission_done && !(s.autopilot.enabled && s.autopilot.mode == "mission")) {
+    diag.Add({s.stop_mark, "stop: mission_done only with an autopilot in mode: mission (or stop: duration)",
+              s.autopilot.enabled ? "autopilot.mode: " + s.autopilot.mode : "no autopilot", {}});
+  }
   if (auto r = top.Map("radio")) s.radio = ReadRadio(*r, s.environment.origin);
   if (auto n = top.Map("nmea")) s.nmea = ReadNmea(*n);
   if (auto r = top.Map("render")) s.render = ReadRender(*r);

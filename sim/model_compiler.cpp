@@ -300,6 +300,7 @@ void CompileSettings(const scenario::Scenario& s, Model& m, std::vector<scenario
   r.response_from_s = s.analysis.transient >= 0 ? s.analysis.transient : s.environment.waves.ramp + 10.0;
   r.radio = s.radio.enabled;
   r.nmea = s.nmea.enabled;
+  r.stop_when_mission_done = s.simulation.stop_when_mission_done;
   r.sampling = s.environment.water_quality.enabled || r.radio || r.nmea;
   r.nmea_start_utc = s.nmea.start_utc;
   r.origin_height_m = s.environment.origin.height_m;

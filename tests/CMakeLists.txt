@@ -68,7 +68,8 @@ target_link_libraries(vesselsim_analysis_tests PRIVATE vesselsim_analysis)
 
 vesselsim_test_suite(vesselsim_record_tests unit
   record/csv_table_test.cpp
-  record/atomic_file_test.cpp)
+  record/atomic_file_test.cpp
+  record/run_test.cpp)
 target_link_libraries(vesselsim_record_tests PRIVATE vesselsim_record)
 
 vesselsim_test_suite(vesselsim_regression_tests regression

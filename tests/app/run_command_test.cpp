@@ -303,5 +303,49 @@ TEST(RunCommand, VideosOfReRendersKeepTheirOwnNamesAndFfmpegFailuresExit4) {
   EXPECT_TRUE(fs::exists(out / "summary.json"));
 }
 
+
+// simulation.stop: mission_done ends a mission run once the boat is home, long before its duration.
+TEST(RunCommand, AMissionRunStopsWhenTheMissionIsDone) {
+  const fs::path dir = TempDir("mission_done");
+  const CliResult r = RunBinary({"run", testing::SourcePath("scenarios/swath_sungai_pasu_mission.yaml"), "-o", (dir / "out").string(),
+                                 "-q", "--no-plots", "--duration", "3000", "--set", "simulation.stop=mission_done"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json s = ReadJson(dir / "out" / "summary.json");
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_EQ(s["ended_by"], "mission_done");
+  EXPECT_LT(s["sim_time_s"].get<double>(), 3000.0);
+  const auto rows = LogRows(dir / "out" / "log.csv");
+  ASSERT_FALSE(rows.empty());
+  EXPECT_NEAR(rows.back()[0], s["sim_time_s"].get<double>(), 1e-9);  // the last state is logged
+  const CliResult bad = RunBinary({"run", testing::SourcePath("scenarios/swath_roll_decay.yaml"), "-o", (dir / "bad").string(),
+                                   "-q", "--set", "simulation.stop=mission_done"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("simulation.stop"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
+
+// The progress line: drawn on a terminal (script(1) gives the run one), never into a file or with -q.
+TEST(RunCommand, TheProgressLineIsDrawnOnATerminalOnly) {
+  const fs::path dir = TempDir("progress");
+  const std::string scenario = testing::SourcePath("scenarios/swath_roll_decay.yaml");
+  const auto on_terminal = [&](const std::string& flags) {
+    const fs::path typescript = dir / "typescript.txt";
+    const std::string command = "script -qec \"'" VESSELSIM_BINARY "' run '" + scenario + "' -o '" + (dir / "out").string() +
+                                "' --duration 5 --no-plots " + flags + "\" /dev/null > '" + typescript.string() + "' 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    return testing::ReadText(typescript.string());
+  };
+  const std::string shown = on_terminal("");
+  EXPECT_NE(shown.find("\r  run: t "), std::string::npos) << shown;
+  EXPECT_NE(shown.find("of 5.0 s ("), std::string::npos) << shown;
+  EXPECT_NE(shown.find("x real time"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("ETA "), std::string::npos) << shown;
+  EXPECT_EQ(on_terminal("-q").find("run: t "), std::string::npos);
+  const CliResult to_a_file = RunBinary({"run", scenario, "-o", (dir / "out").string(), "--duration", "5", "--no-plots"});
+  ASSERT_EQ(to_a_file.code, 0) << to_a_file.err;
+  EXPECT_EQ(to_a_file.err.find('\r'), std::string::npos) << to_a_file.err;
+}
+
 }  // namespace
 }  // namespace vesselsim::app

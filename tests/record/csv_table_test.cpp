@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "vesselsim/record/csv_table.hpp"
 #include "vesselsim/scenario/input_error.hpp"
 
@@ -62,6 +65,22 @@ TEST(CsvFile, RowsOfTheWrongLengthAndEmptyFilesAreErrors) {
   }
   EXPECT_THROW(ParseCsv("", "empty.csv"), scenario::InputError);
   EXPECT_THROW(ParseCsv("# only a comment\n", "empty.csv"), scenario::InputError);
+}
+
+
+// A long log read back for plots: at most about max_rows rows, evenly every k-th, the first and the last.
+TEST(CsvFile, AThinnedReadKeepsEveryKthRowAndTheLast) {
+  CsvTable t;
+  t.columns = {"t_s", "x_m"};
+  for (int i = 0; i <= 1000; ++i) t.rows.push_back({0.01 * i, 2.0 * i});
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "vesselsim_thinned.csv").string();
+  std::ofstream(path) << t.ToText();
+  const CsvTable thin = ReadCsvThinned(path, 100);
+  EXPECT_EQ(thin.columns, t.columns);
+  ASSERT_EQ(thin.rows.size(), 92u);  // 1001 rows, every 11th (0, 11, ..., 990: 91) and the last, 1000
+  EXPECT_EQ(thin.rows[1][1], 22.0);
+  EXPECT_EQ(thin.rows.back()[0], 10.0);
+  EXPECT_EQ(ReadCsvThinned(path, 5000).rows, ReadCsv(path).rows);
 }
 
 }  // namespace

@@ -206,5 +206,25 @@ TEST(ScenarioLoader, ThousandsOfProblemsPrintAHundredAndACount) {
   EXPECT_NE(p.back().found.find("400 more not shown"), std::string::npos) << p.back().ToString();
 }
 
+
+// simulation.stop (issue #11): `duration` (the default) or `mission_done`, which needs a mission to end.
+TEST(ScenarioLoader, StopWhenTheMissionIsDoneOnlyWithAMission) {
+  const std::string stop = Replace(kBox, "seed: 3}", "seed: 3, stop: mission_done}");
+  const auto p = Problems(stop);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].where.key_path, "simulation.stop");
+  EXPECT_EQ(p[0].where.line, 11);
+  EXPECT_EQ(p[0].found, "no autopilot");
+  const auto bad = Problems(Replace(kBox, "seed: 3}", "seed: 3, stop: whenever}"));
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_EQ(bad[0].where.key_path, "simulation.stop");
+  EXPECT_FALSE(scenario::LoadScenarioFromString(Replace(kBox, "seed: 3}", "seed: 3, stop: duration}"), "box.yaml")
+                   .simulation.stop_when_mission_done);
+  const scenario::Scenario mission = scenario::LoadScenario(testing::SourcePath("scenarios/swath_sungai_pasu_mission.yaml"),
+                                                            {{"simulation.stop", "mission_done", {"--set", 0, 0, ""}}});
+  EXPECT_TRUE(mission.simulation.stop_when_mission_done);
+  EXPECT_TRUE(Compile(mission)->run.stop_when_mission_done);
+}
+
 }  // namespace
 }  // namespace vesselsim::sim

@@ -4,6 +4,7 @@
 // the measured first peak; the misfit is the RMS difference of the same-sign peaks matched by cycle,
 // relative to the first peak, plus (when the inertia is fitted) of their times relative to the
 // period. Minimised by Nelder-Mead (analysis/nelder_mead.hpp) over B1, B2 >= 0 (and A >= 0).
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ struct CalibrationOptions {
   bool fit_inertia = false;
   int max_runs = 150;
   int threads = 1;               // trial runs at once (the initial simplex and shrinks)
+  // Called as each trial run (of at most max_runs) ends, with how many have and how many there are (a progress line); may be
+  // empty. Called from the pool's threads.
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 struct CalibrationResult {

@@ -10,6 +10,7 @@
 //   step:   a yaw-moment step of `delta` rudder degrees; the first-order fit's K and T.
 // A rudder degree is (1 / 35) of the largest yaw moment, so that a differential-thrust boat can be
 // compared with the rudder boats the criteria were written for.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct ManoeuvreOptions {
   std::vector<double> angles_deg;  // zigzag: z of each z/z test (default 10 and 20); step: delta (10); turn: 35
   double approach_s = 20;          // [s] straight run at cruise thrust before the manoeuvre
   double duration_s = 90;          // [s] after the approach
+  // Called as each test ends, with how many have and how many there are (a progress line); may be
+  // empty. Called from the pool's threads.
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 struct ManoeuvreTest {

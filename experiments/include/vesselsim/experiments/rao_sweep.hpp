@@ -3,6 +3,7 @@
 // of each period, and after the start-up the heave, roll and pitch records are fitted by least squares
 // with x(t) = c + a cos(w t) + b sin(w t), as is the wave elevation at the boat; the RAO is the ratio
 // of amplitudes and the phase the difference of phases (response minus wave, degrees).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct RaoOptions {
   int settle_cycles = 15;     // after the ramp, before measuring
   int measure_cycles = 10;
   int threads = 2;
+  // Called as each period ends, with how many have and how many there are (a progress line); may be
+  // empty. Called from the pool's threads.
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 // Throws InputError when a period cannot be run (it goes through Compile).

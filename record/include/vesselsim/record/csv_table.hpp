@@ -23,6 +23,15 @@ struct CsvTable {
   std::string ToText() const;  // %.10g, comma separated
 };
 
+// One row as CsvTable::ToText writes it (%.10g, comma separated, '\n'), appended to `out`: the streamed
+// log is byte for byte the table's text.
+void AppendCsvRow(const std::vector<double>& row, std::string& out);
+void AppendCsvHeader(const std::vector<std::string>& columns, std::string& out);
+
+// A log written by a run read back with at most about `max_rows` rows: every k-th row (k as small as
+// keeps the count under max_rows) and the last, for plots of runs of any length. Throws InputError.
+CsvTable ReadCsvThinned(const std::string& path, std::size_t max_rows);
+
 // Reads a CSV file as people have it (RFC 4180 through libcsv): a header row, quoted fields, lines
 // starting with '#' skipped, text columns kept (see not_a_number), and a pandas index column (an
 // empty or "Unnamed: 0" first header, as DataFrame.to_csv writes it) dropped, so that the first real

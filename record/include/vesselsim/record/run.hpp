@@ -16,7 +16,7 @@
 namespace vesselsim::record {
 
 struct RunResult {
-  CsvTable log;                // one row per log period: see LogColumns(model)
+  CsvTable log;                // one row per log period: see LogColumns(model); no rows unless RunOptions::keep_log_rows
   sim::State final_state;
   double wall_time_s = 0;
   std::optional<analysis::DecayResult> decay;
@@ -33,12 +33,27 @@ struct RunResult {
 std::vector<std::string> LogColumns(const sim::Model& model);
 
 // The files a run folder gets, name and text: log.csv, summary.json, and the sampling mission's files
-// where the run made them.
+// where the run made them. log.csv is the kept rows' text: a run that streamed its log without keeping
+// the rows (RunOptions) has its log.csv on disk already, and this one is only the header.
 std::vector<std::pair<std::string, std::string>> RunFiles(const RunResult& result);
 
+// How a run records its log (issue #11: a 10-hour run once held 2.8 GB of log in memory).
+struct RunOptions {
+  // Streams the log into this file as the run goes (buffered, byte for byte CsvTable::ToText's form);
+  // empty: no file.
+  std::string log_path;
+  // Keeps every log row in RunResult::log too (Python, the experiments, tests). False keeps the
+  // columns only, and of the rows just the columns the analyses read (time, yaw, the decay signal),
+  // so that memory stays flat for any duration.
+  bool keep_log_rows = true;
+  // Called about five times a second of wall time with the state reached (a progress line); may be empty.
+  std::function<void(const sim::State&)> progress;
+};
+
 // Runs to the end, until the state goes bad or until a stop is requested (stop_request.hpp: status
-// `interrupted`); the status is in the result.
-RunResult Run(const std::shared_ptr<const sim::Model>& model);
+// `interrupted`); the status is in the result. Throws WriteError (atomic_file.hpp) when the streamed
+// log cannot be written.
+RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& options = {});
 
 // The decay analysis of a logged signal (heave, roll or pitch) with the model's inertia and its
 // equilibrium as the baseline.

@@ -281,6 +281,9 @@ struct SimulationSpec {
   double dt = 0.002;        // [s] physics step
   double duration = 60;     // [s]
   std::uint64_t seed = 1;
+  // stop: duration (run for duration_s) or mission_done (end the run once the mission is over, done or
+  // aborted, duration_s then being the limit); mission_done needs autopilot.mode: mission.
+  bool stop_when_mission_done = false;
 };
 
 struct OutputSpec {
@@ -376,7 +379,7 @@ struct Scenario {
   RenderSpec render;
   RadioSpec radio;
   NmeaSpec nmea;
-  SourceMark dt_mark, log_rate_mark;
+  SourceMark dt_mark, log_rate_mark, stop_mark;
 };
 
 // A value set over the scenario file's own before it is read, checked as if the file held it: the key

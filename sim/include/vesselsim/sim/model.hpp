@@ -76,6 +76,7 @@ struct RunConfig {
   double lab_temperature_c = 21;       // [deg C] where the lab measures the bottles
   double acceptance_radius_m = 0;      // [m] a waypoint counts as reached within it
   std::string autopilot_mode;          // heading, mission or manoeuvre, as the scenario names it
+  bool stop_when_mission_done = false; // simulation.stop: mission_done
   std::optional<std::array<double, 2>> nomoto_first_order;  // K [rad/s per N m], T [s] of the vessel
 };
 
