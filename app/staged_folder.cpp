@@ -58,7 +58,7 @@ void CheckReplaceable(const fs::path& dest) {
   std::error_code ec;
   const fs::file_status status = fs::symlink_status(dest, ec);
   if (!fs::exists(status)) return;
-  if (!fs::is_directory(status)) Refuse(dest.string(), "a folder (or a name to create one)", "an existing file that is not a folder");
+  if (!fs::is_directory(status)) Refuse(dest.string(), "a folder (or a name to create one)", "a file or a link, not a plain folder");
   const fs::path here = fs::current_path().lexically_normal();
   const auto [end, rest] = std::mismatch(dest.begin(), dest.end(), here.begin(), here.end());
   if (end == dest.end()) Refuse(dest.string(), "a folder other than the current one or one above it", Quoted(here.string(), "the current folder is inside it"));

@@ -16,7 +16,9 @@ SOURCE = os.environ.get("VESSELSIM_SOURCE_DIR", os.path.join(os.path.dirname(__f
 BINARY = os.environ.get("VESSELSIM_BINARY", os.path.join(SOURCE, "build", "app", "vesselsim"))
 HEADING = os.path.join(SOURCE, "scenarios", "swath_heading_step_wind_waves.yaml")
 ROLL = os.path.join(SOURCE, "scenarios", "swath_roll_decay.yaml")
-WALL_CLOCK_KEYS = {"wall_time_s", "real_time_factor"}
+# What differs between two runs of one scenario: the wall clock, and what names a run folder of the CLI
+# (its unique run_id, and files: each file's size and SHA-256, which a folder-less Python run has not).
+WALL_CLOCK_KEYS = {"wall_time_s", "real_time_factor", "run_id", "files"}
 
 
 def have(package):
