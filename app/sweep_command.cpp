@@ -15,6 +15,7 @@
 #include "child_process.hpp"
 #include "command_errors.hpp"
 #include "jobs_option.hpp"
+#include "progress_line.hpp"
 #include "run_command.hpp"
 #include "vesselsim/base/work_pool.hpp"
 #include "vesselsim/experiments/sweep.hpp"
@@ -97,18 +98,26 @@ std::string LogTail(const std::string& path) {
 
 // The pending runs, `jobs` child processes at a time, each reported as it ends.
 void RunLocally(const SweepArgs& a, const std::string& dir, const std::vector<SweepRun>& pending, std::size_t total,
-               std::ostream& out) {
+               std::ostream& out, std::ostream& err) {
   std::mutex print;
   std::size_t done = 0;
+  ProgressLine progress(err, "sweep", "runs", !a.quiet);
   base::WorkPool pool(CheckedJobs(a.jobs));
   const std::string self = SelfExecutable();
   pool.ParallelFor(pending.size(), [&](std::size_t k) {
     const SweepRun& run = pending[k];
-    const std::string run_dir = RunDir(dir, run), log = (fs::path(run_dir) / "task.log").string();
-    fs::create_directories(run_dir);
+    // The child's log waits beside the run folder: the child publishes its folder whole (staged_folder.hpp),
+    // which would take a file of ours inside it away. It goes in once the child has ended.
+    std::string hidden_log = ".";  // appended: GCC 12 warns falsely (-Wrestrict) on "." + std::string
+    hidden_log += run.id;
+    hidden_log += ".task.log";
+    const std::string run_dir = RunDir(dir, run), pending_log = (fs::path(dir) / "runs" / hidden_log).string();
     const auto start = std::chrono::steady_clock::now();
-    const int code = RunChild({self, "sweep", a.sweep_file, "-o", dir, "--task", std::to_string(run.index), "-q"}, log);
+    const int code = RunChild({self, "sweep", a.sweep_file, "-o", dir, "--task", std::to_string(run.index), "-q"}, pending_log);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fs::create_directories(run_dir);
+    const std::string log = (fs::path(run_dir) / "task.log").string();
+    fs::rename(pending_log, log);
     std::optional<experiments::SweepOutcome> outcome = experiments::ReadSweepOutcome(run_dir, run);
     if (!outcome) {  // it died before saying how it ended
       outcome = experiments::SweepOutcome{experiments::SweepStatusOfExitCode(code), code, "the run's process ended without an outcome:\n" + LogTail(log)};
@@ -117,8 +126,10 @@ void RunLocally(const SweepArgs& a, const std::string& dir, const std::vector<Sw
     const std::lock_guard<std::mutex> lock(print);
     ++done;
     if (!a.quiet) {
+      progress.Clear();  // the run's line goes where the progress line was, which is drawn again below it
       out << "  [" << done << "/" << pending.size() << "] run " << run.id << " (" << run.index + 1 << " of " << total << "): "
           << outcome->status << ", " << std::setprecision(3) << seconds << " s\n" << std::flush;
+      progress.Update(static_cast<double>(done), static_cast<double>(pending.size()));
     }
   });
 }
@@ -253,7 +264,7 @@ int DoSweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
         << runs.size() - pending.size() << " done before, " << pending.size() << " to run\n";
   }
   if (a.slurm) return pending.empty() ? Collect(dir, "", a.quiet, out, err) : SubmitToSlurm(a, spec, dir, pending, out, err);
-  RunLocally(a, dir, pending, runs.size(), out);
+  RunLocally(a, dir, pending, runs.size(), out, err);
   return Collect(dir, "", a.quiet, out, err);
 }
 

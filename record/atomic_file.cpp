@@ -1,36 +1,43 @@
 #include "vesselsim/record/atomic_file.hpp"
 
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
-#include <system_error>
 #include <unistd.h>
 
+#include <filesystem>
+#include <system_error>
+
+#include "vesselsim/base/unique_name.hpp"
+#include "vesselsim/record/streamed_file.hpp"
+
 namespace vesselsim::record {
+
+WriteError::WriteError(const std::string& path, const std::string& cause)
+    : std::runtime_error("cannot write '" + path + "': " + cause), path_(path) {}
+
+void WriteFileChecked(const std::string& path, const std::string& content) {
+  StreamedFile file(path);  // throws before anything is created
+  try {
+    file.Append(content);
+    file.Close();
+  } catch (const WriteError&) {
+    ::unlink(path.c_str());  // a file cut short must not stay
+    throw;
+  }
+}
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  std::string hidden = target.filename().string();
-  hidden.insert(0, 1, '.');  // a dot-file, so a crashed run's leftover never looks like output
-  hidden += ".tmp" + std::to_string(getpid());
+  std::string hidden = ".";  // a dot-file, so a crashed run's leftover never looks like output
+  hidden += target.filename().string();
+  hidden += ".tmp" + base::UniqueSuffix();
   const fs::path temporary = target.parent_path() / hidden;
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error("cannot write " + temporary.string());
-    }
-  }
+  WriteFileChecked(temporary.string(), content);
   std::error_code ec;
   fs::rename(temporary, target, ec);
   if (ec) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + path + ": " + ec.message());
+    throw WriteError(path, "cannot rename " + temporary.string() + " onto it: " + ec.message());
   }
 }
 

@@ -18,6 +18,7 @@ const char* ToString(RunStatus s) {
     case RunStatus::kCapsized: return "capsized";
     case RunStatus::kSank: return "sank";
     case RunStatus::kFirmware: return "firmware";
+    case RunStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
 }

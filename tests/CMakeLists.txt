@@ -82,7 +82,8 @@ target_link_libraries(vesselsim_analysis_tests PRIVATE vesselsim_analysis)
 
 vesselsim_test_suite(vesselsim_record_tests unit
   record/csv_table_test.cpp
-  record/atomic_file_test.cpp)
+  record/atomic_file_test.cpp
+  record/run_test.cpp)
 target_link_libraries(vesselsim_record_tests PRIVATE vesselsim_record)
 
 vesselsim_test_suite(vesselsim_regression_tests regression
@@ -105,7 +106,8 @@ vesselsim_test_suite(vesselsim_cli_tests cli
   app/cli_test.cpp
   app/bem_command_test.cpp
   app/sweep_command_test.cpp
-  app/firmware_command_test.cpp)
+  app/firmware_command_test.cpp
+  app/run_command_test.cpp)
 target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(vesselsim_cli_tests PRIVATE VESSELSIM_BINARY="$<TARGET_FILE:vesselsim>")
 add_dependencies(vesselsim_cli_tests vesselsim)

@@ -19,7 +19,8 @@ namespace vesselsim::sim {
 struct FirmwareBoard;  // firmware_board.hpp
 
 // kFirmware: the emulated board crashed, reset or stopped its servo pulses (firmware_board.hpp).
-enum class RunStatus { kOk, kDiverged, kCapsized, kSank, kFirmware };
+// kInterrupted: the run driver stopped it on request (a signal), not the physics.
+enum class RunStatus { kOk, kDiverged, kCapsized, kSank, kFirmware, kInterrupted };
 const char* ToString(RunStatus s);
 
 // The sensors' memory: their random stream, the GPS error's slow part, and the latest readings
