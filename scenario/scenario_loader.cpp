@@ -766,7 +766,12 @@ SimulationSpec ReadSimulation(YamlReader& sim, SourceMark& dt_mark, SourceMark& 
   spec.stop_when_mission_done = sim.Choice("stop", {"duration", "mission_done"}, "duration") == "mission_done";
   spec.dt = sim.Number("dt_s", {0, 0.1, true, false}, spec.dt);
   spec.duration = sim.Number("duration_s", Range::Positive(1e7), spec.duration);
-  spec.seed = static_cast<std::uint64_t>(sim.Number("seed", Range::Between(0, 9.007199254740992e15), 1));
+  // Up to 2^53, where doubles still hold every whole number; a fraction would be cut silently.
+  const double seed = sim.Number("seed", Range::Between(0, 9.007199254740992e15), 1);
+  if (seed != std::floor(seed)) {
+    sim.Error("seed", "a whole number in [0, 9.0072e+15]", FormatNumber(seed));
+  }
+  spec.seed = static_cast<std::uint64_t>(seed);
   sim.Finish();
   return spec;
 }

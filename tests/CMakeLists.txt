@@ -107,7 +107,8 @@ vesselsim_test_suite(vesselsim_cli_tests cli
   app/bem_command_test.cpp
   app/sweep_command_test.cpp
   app/firmware_command_test.cpp
-  app/run_command_test.cpp)
+  app/run_command_test.cpp
+  app/bad_input_corpus_test.cpp)
 target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(vesselsim_cli_tests PRIVATE VESSELSIM_BINARY="$<TARGET_FILE:vesselsim>")
 add_dependencies(vesselsim_cli_tests vesselsim)
