@@ -18,7 +18,6 @@ using hydro::Complex;
 using hydro::ComplexVec6;
 using hydro::Mat6;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // T = diag(1, -1, -1, 1, -1, -1): WAMIT's axes (x fwd, y port, z up) to ours (x fwd, y stbd, z down).
 constexpr std::array<double, 6> kAxisSign = {1, -1, -1, 1, -1, -1};
 
