@@ -94,7 +94,8 @@ TEST(ModelCompiler, ARunShorterThanTheWaveRampIsWarnedOf) {
   for (const auto& w : short_run->warnings) warned |= w.find("has not built up") != std::string::npos;
   EXPECT_TRUE(warned);
   yaml.replace(yaml.find("duration_s: 5"), 13, "duration_s: 20");
-  for (const auto& w : CompileText(yaml)->warnings) EXPECT_EQ(w.find("has not built up"), std::string::npos) << w;
+  const auto long_run = CompileText(yaml);  // held: a range-for over a temporary's member would dangle
+  for (const auto& w : long_run->warnings) EXPECT_EQ(w.find("has not built up"), std::string::npos) << w;
 }
 
 TEST(ModelCompiler, MeshFileHullMatchesTheParametricBox) {
