@@ -53,6 +53,7 @@ find_package(Threads REQUIRED)
 # and its forces disagree with our double hydrodynamics (DESIGN.md, conventions).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)  # vector sin/cos/exp of the wave sums
 
 add_subdirectory(base)
 add_subdirectory(hydro)

@@ -2,6 +2,7 @@
 add_library(vesselsim_hydro
   geometry.cpp
   wave_field.cpp
+  wave_sums.cpp
   linear_waves.cpp
   triangle_mesh.cpp
   hull_shapes.cpp
@@ -29,3 +30,12 @@ add_library(vesselsim_hydro
 add_library(vesselsim::hydro ALIAS vesselsim_hydro)
 target_include_directories(vesselsim_hydro PUBLIC include)
 target_link_libraries(vesselsim_hydro PUBLIC vesselsim_base Eigen3::Eigen PRIVATE vesselsim_warnings)
+
+# The wave sums' AVX2 build (wave_sums.hpp): only its own file gets -mavx2 -mfma, and it runs only on
+# a CPU that has them.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  target_sources(vesselsim_hydro PRIVATE wave_sums_avx2.cpp)
+  set_source_files_properties(wave_sums_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_compile_definitions(vesselsim_hydro PRIVATE VESSELSIM_HAVE_AVX2_WAVE_SUMS)
+  target_link_libraries(vesselsim_hydro PRIVATE PkgConfig::SLEEF)
+endif()

@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 #include "vesselsim/base/units.hpp"
+#include "vesselsim/hydro/wave_sums.hpp"
 
 namespace vesselsim::hydro {
 namespace {
@@ -111,6 +112,13 @@ LinearWaveField::LinearWaveField(std::vector<WaveComponent> components, double d
     const double bottom = std::isfinite(depth_) && c.k * depth_ <= 20 ? std::exp(-2 * c.k * depth_) : 0.0;
     constants_.push_back({cb, sb, c.k * cb, c.k * sb, bottom});
   }
+  std::vector<detail::ComponentTable::Entry> entries;
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
+    const Constants& k = constants_[i];
+    entries.push_back({c.amplitude, c.omega, c.phase, k.kx, k.ky, c.k, k.cb, k.sb, k.bottom});
+  }
+  table_ = detail::ComponentTable(entries);
 }
 
 // Depth profiles at NED depth z below the mean level (z < 0 continues them above it), for wave number
@@ -171,59 +179,19 @@ Vec3 LinearWaveField::Velocity(const Vec3& p, double t) const {
 }
 
 WaveExpansion LinearWaveField::Expand(const Vec3& p, double t) const {
-  // Scalar accumulators (the loop runs over every component at every station, every step).
-  double z = 0, zx = 0, zy = 0, zxx = 0, zxy = 0, zyy = 0;                 // elevation
-  double q = 0, qx = 0, qy = 0, qz = 0, qxx = 0, qxy = 0, qyy = 0, qxz = 0, qyz = 0, qzz = 0;  // head
-  double u = 0, v = 0, w = 0, ut = 0, vt = 0, wt = 0;                     // velocity, acceleration
-  for (std::size_t i = 0; i < components_.size(); ++i) {
-    const WaveComponent& c = components_[i];
-    const Constants& kc = constants_[i];
-    const double theta = c.omega * t - kc.kx * p.x() - kc.ky * p.y() + c.phase;
-    const double co = std::cos(theta), si = std::sin(theta);
-    const Profile f = DepthProfile(c, kc, p.z());
-    const double a = c.amplitude, cb = kc.cb, sb = kc.sb;
-    // zeta = a cos(theta): gradient a k dir sin(theta), Hessian -a k^2 dir dir^T cos(theta).
-    const double ak = a * c.k, akk = ak * c.k;
-    z += a * co;
-    zx += ak * si * cb;
-    zy += ak * si * sb;
-    zxx -= akk * co * cb * cb;
-    zxy -= akk * co * cb * sb;
-    zyy -= akk * co * sb * sb;
-    // q = a cos(theta) ch(z), d ch/dz = -k sh, d sh/dz = -k ch.
-    const double qc = a * co * f.ch;
-    q += qc;
-    qx += ak * si * f.ch * cb;
-    qy += ak * si * f.ch * sb;
-    qz -= ak * co * f.sh;
-    qxx -= akk * co * f.ch * cb * cb;
-    qxy -= akk * co * f.ch * cb * sb;
-    qyy -= akk * co * f.ch * sb * sb;
-    qxz -= akk * si * f.sh * cb;
-    qyz -= akk * si * f.sh * sb;
-    qzz += akk * co * f.ch;
-    // Orbital velocity and its time derivative (d cos(theta)/dt = -w sin(theta)).
-    const double aw = a * c.omega, aww = aw * c.omega;
-    const double horizontal = aw * f.cs * co, horizontal_dt = -aww * f.cs * si;
-    u += horizontal * cb;
-    v += horizontal * sb;
-    w -= aw * f.ss * si;
-    ut += horizontal_dt * cb;
-    vt += horizontal_dt * sb;
-    wt -= aww * f.ss * co;
-  }
+  const detail::WaveSums s = detail::SumComponents(table_.View(), p.x(), p.y(), p.z(), t);
   const double r = Ramp(t);
   WaveExpansion e;
   e.origin = p;
-  e.elevation = r * z;
-  e.elevation_gradient = r * Eigen::Vector2d(zx, zy);
-  e.elevation_hessian << r * zxx, r * zxy, r * zxy, r * zyy;
-  e.head = r * q;
-  e.head_gradient = r * Vec3(qx, qy, qz);
-  e.head_hessian << qxx, qxy, qxz, qxy, qyy, qyz, qxz, qyz, qzz;
+  e.elevation = r * s.z;
+  e.elevation_gradient = r * Eigen::Vector2d(s.zx, s.zy);
+  e.elevation_hessian << r * s.zxx, r * s.zxy, r * s.zxy, r * s.zyy;
+  e.head = r * s.q;
+  e.head_gradient = r * Vec3(s.qx, s.qy, s.qz);
+  e.head_hessian << s.qxx, s.qxy, s.qxz, s.qxy, s.qyy, s.qyz, s.qxz, s.qyz, s.qzz;
   e.head_hessian *= r;
-  e.velocity = r * Vec3(u, v, w);
-  e.acceleration = r * Vec3(ut, vt, wt);
+  e.velocity = r * Vec3(s.u, s.v, s.w);
+  e.acceleration = r * Vec3(s.ut, s.vt, s.wt);
   return e;
 }
 

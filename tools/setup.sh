@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config
           libbullet-dev libeigen3-dev libyaml-cpp-dev libassimp-dev
-          libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+          libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libsleef-dev
           libgeographiclib-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
           libplplot-dev plplot-driver-cairo gpsd-clients libnetcdf-dev libcsv-dev
           pybind11-dev python3-dev python3-numpy python3-pandas

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "vesselsim/hydro/wave_field.hpp"
+#include "vesselsim/hydro/wave_sums.hpp"
 
 namespace vesselsim::hydro {
 
@@ -85,6 +86,8 @@ class LinearWaveField final : public WaveField {
   Profile DepthProfile(const WaveComponent& c, const Constants& k, double z) const;
   std::vector<WaveComponent> components_;
   std::vector<Constants> constants_;
+  // The same components laid out for the SIMD sums of Expand (hydro/wave_sums.hpp).
+  detail::ComponentTable table_;
   double depth_, ramp_time_, max_elevation_;
 };
 

@@ -1,0 +1,53 @@
+#pragma once
+// The sums over wave components behind LinearWaveField::Expand: the elevation, the dynamic head and
+// the orbital velocity at one point with their derivatives (linear_waves.cpp turns them into a
+// WaveExpansion). This loop is what irregular seas cost (bench/wave_run_bench.cpp, bench/chop_bench.cpp),
+// so it runs over a table of components laid out for SIMD: one kernel body (wave_sums_kernel.inl)
+// compiled for plain doubles and, where the CPU has AVX2 and FMA, for lanes of four components with
+// SLEEF's vector sin/cos and exp (chosen once, at the first call).
+//
+// Plain pointers and doubles only: the AVX2 translation unit must not instantiate any inline function
+// (Eigen's, the standard library's) that the linker could then pick for code run on any CPU.
+#include <cstddef>
+#include <vector>
+
+namespace vesselsim::hydro::detail {
+
+// Per component (padded with zero-amplitude entries to a multiple of kLanes): a, w, phase, the
+// wave-number components kx = k cos b, ky = k sin b, k, cos b, sin b, e^{-2kh} (0 in deep water) and
+// the normalisations 1 / (1 + e^{-2kh}), 1 / (1 - e^{-2kh}) of the depth profiles.
+struct ComponentArrays {
+  static constexpr std::size_t kLanes = 4;
+  const double *a, *omega, *phase, *kx, *ky, *k, *cb, *sb, *bottom, *inv_c1, *inv_c2;
+  std::size_t size;  // a multiple of kLanes
+};
+
+// Owns the columns a ComponentArrays points into; built once per wave field, copyable.
+class ComponentTable {
+ public:
+  struct Entry {
+    double a, omega, phase, kx, ky, k, cb, sb, bottom;
+  };
+  ComponentTable() = default;
+  explicit ComponentTable(const std::vector<Entry>& entries);
+  ComponentArrays View() const;
+
+ private:
+  std::vector<double> columns_;  // eleven columns of padded_ entries
+  std::size_t padded_ = 0;
+};
+
+struct WaveSums {
+  double z, zx, zy, zxx, zxy, zyy;                           // elevation, gradient, Hessian
+  double q, qx, qy, qz, qxx, qxy, qyy, qxz, qyz, qzz;         // dynamic head, gradient, Hessian
+  double u, v, w, ut, vt, wt;                                // orbital velocity (NED) and its rate
+};
+
+// At NED point (x, y, z) and time t, without the ramp.
+WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, double t);
+// The two builds of the kernel, for tests that hold them against each other.
+WaveSums SumComponentsScalar(const ComponentArrays& c, double x, double y, double z, double t);
+bool HaveSimdWaveSums();  // the CPU and the build have the AVX2 kernel
+WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double z, double t);
+
+}  // namespace vesselsim::hydro::detail

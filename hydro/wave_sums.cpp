@@ -1,0 +1,68 @@
+#include "vesselsim/hydro/wave_sums.hpp"
+
+#include <cmath>
+
+namespace vesselsim::hydro::detail {
+namespace {
+
+struct ScalarMath {
+  static constexpr std::size_t kWidth = 1;
+  static double Broadcast(double x) { return x; }
+  static double Load(const double* p) { return *p; }
+  static double Exp(double x) { return std::exp(x); }
+  static void SinCos(double x, double* s, double* c) {
+    *s = std::sin(x);
+    *c = std::cos(x);
+  }
+  static double Sum(double x) { return x; }
+};
+
+#include "wave_sums_kernel.inl"
+
+}  // namespace
+
+ComponentTable::ComponentTable(const std::vector<Entry>& entries) {
+  const std::size_t lanes = ComponentArrays::kLanes;
+  padded_ = (entries.size() + lanes - 1) / lanes * lanes;
+  columns_.assign(11 * padded_, 0.0);
+  for (std::size_t i = 0; i < padded_; ++i) {
+    double* column = columns_.data() + i;
+    if (i >= entries.size()) {  // padding: a = 0 and profiles of 1, so every term is zero
+      column[9 * padded_] = column[10 * padded_] = 1.0;
+      continue;
+    }
+    const Entry& e = entries[i];
+    const double values[11] = {e.a, e.omega, e.phase, e.kx, e.ky, e.k, e.cb, e.sb, e.bottom,
+                               1 / (1 + e.bottom), 1 / (1 - e.bottom)};
+    for (std::size_t j = 0; j < 11; ++j) column[j * padded_] = values[j];
+  }
+}
+
+ComponentArrays ComponentTable::View() const {
+  const double* c = columns_.data();
+  const std::size_t n = padded_;
+  return {c, c + n, c + 2 * n, c + 3 * n, c + 4 * n, c + 5 * n, c + 6 * n, c + 7 * n, c + 8 * n, c + 9 * n,
+          c + 10 * n, n};
+}
+
+WaveSums SumComponentsScalar(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumComponentsWith<double, ScalarMath>(c, x, y, z, t);
+}
+
+#ifndef VESSELSIM_HAVE_AVX2_WAVE_SUMS
+bool HaveSimdWaveSums() { return false; }
+WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumComponentsScalar(c, x, y, z, t);
+}
+#else
+bool HaveSimdWaveSums() {
+  static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return have;
+}
+#endif
+
+WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, double t) {
+  return HaveSimdWaveSums() ? SumComponentsAvx2(c, x, y, z, t) : SumComponentsScalar(c, x, y, z, t);
+}
+
+}  // namespace vesselsim::hydro::detail

@@ -1,0 +1,74 @@
+// The two builds of the wave-component sums (hydro/wave_sums.hpp) against each other, and the table's
+// padding: the AVX2 kernel with SLEEF's vector sin/cos/exp must give the scalar kernel's sums to
+// round-off, for any number of components (a multiple of the lane width or not), in deep and finite
+// depth, above and below the mean level.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "vesselsim/hydro/linear_waves.hpp"
+#include "vesselsim/hydro/wave_sums.hpp"
+
+namespace vesselsim::hydro {
+namespace {
+
+detail::ComponentTable Table(const std::vector<WaveComponent>& components, double depth) {
+  std::vector<detail::ComponentTable::Entry> entries;
+  for (const auto& c : components) {
+    const double bottom = std::isfinite(depth) ? std::exp(-2 * c.k * depth) : 0.0;
+    entries.push_back({c.amplitude, c.omega, c.phase, c.k * std::cos(c.direction), c.k * std::sin(c.direction), c.k,
+                       std::cos(c.direction), std::sin(c.direction), bottom});
+  }
+  return detail::ComponentTable(entries);
+}
+
+std::array<double, 22> Fields(const detail::WaveSums& s) {
+  return {s.z,   s.zx,  s.zy,  s.zxx, s.zxy, s.zyy, s.q,  s.qx, s.qy, s.qz, s.qxx,
+          s.qxy, s.qyy, s.qxz, s.qyz, s.qzz, s.u,   s.v,  s.w,  s.ut, s.vt, s.wt};
+}
+
+TEST(WaveSums, SimdKernelEqualsTheScalarOneToRoundOff) {
+  if (!detail::HaveSimdWaveSums()) GTEST_SKIP() << "this CPU or build has no AVX2+FMA wave kernel";
+  SeaSpec sea;
+  sea.hs = 0.1;
+  sea.tp = 1.5;
+  sea.spreading = 4;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> where(-2.0, 2.0), depth_at(-0.1, 0.6);
+  for (int n : {1, 3, 4, 63, 64, 257}) {
+    for (double depth : {double(INFINITY), 1.5}) {
+      sea.components = n;
+      const auto components = DrawSea(sea, depth, 9.81);
+      const detail::ComponentTable table = Table(components, depth);
+      // A scale for each sum's round-off: its terms' magnitudes, a (1 + k + w)^2 e^{k |z|}.
+      for (int trial = 0; trial < 5; ++trial) {
+        const double x = where(rng), y = where(rng), z = depth_at(rng), t = 100 * (where(rng) + 2);
+        double scale = 0;
+        for (const auto& c : components) {
+          scale += c.amplitude * std::pow(1 + c.k + c.omega, 2) * std::exp(c.k * std::abs(z));
+        }
+        const auto scalar = Fields(detail::SumComponentsScalar(table.View(), x, y, z, t));
+        const auto simd = Fields(detail::SumComponentsAvx2(table.View(), x, y, z, t));
+        for (std::size_t f = 0; f < scalar.size(); ++f) {
+          EXPECT_NEAR(simd[f], scalar[f], 1e-13 * scale) << "n " << n << " depth " << depth << " sum " << f;
+        }
+      }
+    }
+  }
+}
+
+TEST(WaveSums, PaddingAddsNothing) {
+  // Three components padded to four: the sums equal the plain loop over the three.
+  const std::vector<WaveComponent> three = {{0.05, 3.0, 0.9, 0.0, 0.3}, {0.02, 5.0, 2.5, 1.0, 1.1}, {0.01, 8.0, 6.5, 2.0, 4.0}};
+  const detail::ComponentTable table = Table(three, INFINITY);
+  EXPECT_EQ(table.View().size, 4u);
+  const double x = 0.4, y = -0.3, t = 7.0;
+  double z = 0;
+  for (const auto& c : three) z += c.amplitude * std::cos(c.omega * t - c.k * (x * std::cos(c.direction) + y * std::sin(c.direction)) + c.phase);
+  EXPECT_NEAR(detail::SumComponents(table.View(), x, y, 0.2, t).z, z, 1e-15);
+  EXPECT_NEAR(detail::SumComponentsScalar(table.View(), x, y, 0.2, t).z, z, 1e-15);
+}
+
+}  // namespace
+}  // namespace vesselsim::hydro
