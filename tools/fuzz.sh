@@ -2,7 +2,9 @@
 # The readers of user files under libFuzzer (fuzz/): builds the harnesses with clang into build-fuzz,
 # seeds each with the shipped files it reads, runs each for SECONDS (default 60), and prints the
 # executions per second. A crash, leak, sanitizer report or hang leaves its input in
-# build-fuzz/findings/<harness>/ and makes the script exit 1; turn each into a regression test.
+# build-fuzz/findings/<harness>/ and makes the script exit 1; turn each into a regression test (its input
+# goes into tests/data/fuzz_findings/, which seeds the next runs). The seed is fixed (-seed=1) so a run
+# that finds something finds it again.
 # Usage: tools/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,16 +26,17 @@ cmake --build "$build" -j"$(nproc)" --target "${harnesses[@]/#/vesselsim_fuzz_}"
 seed() { mkdir -p "$build/corpus/$1"; }
 seed scenario_loader && cp scenarios/*.yaml sweeps/*.yaml "$build/corpus/scenario_loader/"
 seed vessel_file && cp assets/vessels/*.yaml "$build/corpus/vessel_file/"
-seed mesh_file && for f in assets/meshes/*.obj; do { printf '\x00'; cat "$f"; } > "$build/corpus/mesh_file/$(basename "$f")"; done
+seed mesh_file && for f in assets/meshes/*.obj tests/data/fuzz_findings/*.obj; do { printf '\x00'; cat "$f"; } > "$build/corpus/mesh_file/$(basename "$f")"; done
 seed csv_reader && cp assets/standards/*.csv tests/data/*.csv "$build/corpus/csv_reader/"
 
 status=0
 for h in "${harnesses[@]}"; do
   mkdir -p "$build/findings/$h"
   log="$build/findings/$h.log"
-  if ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  # (.ci/lsan.supp: what libsimavr and assimp leak on their own, each with its reason)
+  if LSAN_OPTIONS=suppressions="$PWD/.ci/lsan.supp" ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       "$build/fuzz/vesselsim_fuzz_$h" "$build/corpus/$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/findings/$h/" >"$log" 2>&1; then
+      -max_len=65536 -seed=1 -print_final_stats=1 -artifact_prefix="$build/findings/$h/" >"$log" 2>&1; then
     runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
     corpus=$(ls "$build/corpus/$h" | wc -l)
     echo "fuzz $h: $runs inputs in $seconds s ($((runs / seconds)) exec/s), corpus $corpus, no findings"

@@ -108,6 +108,19 @@ TEST(ScenarioLoader, MissingMeshFileIsNamedWithItsResolvedPath) {
   EXPECT_NE(p[0].found.find("/tmp/scenarios/no_such_hull.stl"), std::string::npos);
 }
 
+// Found by tools/fuzz.sh (mesh_file harness): an OBJ whose faces name vertices it does not have. assimp
+// (Debian 12's 5.2) refuses it and leaks the half-built mesh (assimp issue 4131, fixed upstream in PR
+// 5645; .ci/lsan.supp); what we owe the user is an error naming the key and the file.
+TEST(ScenarioLoader, AnObjWhoseFacesNameMissingVerticesIsAnInputError) {
+  const std::string file = VESSELSIM_SOURCE_DIR "/tests/data/fuzz_findings/mesh_obj_face_index_past_the_vertices.obj";
+  const std::string yaml = "vessel:\n  hull: {type: mesh, file: " + file + "}\n"
+                           "  mass_properties: {mass_kg: 10, cg_m: [0, 0, 0], inertia_kgm2: [1, 1, 1]}\n";
+  const auto p = Problems(yaml, "/tmp/scenarios/x.yaml");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].where.key_path, "vessel.hull.file");
+  EXPECT_NE(p[0].found.find("mesh_obj_face_index_past_the_vertices.obj"), std::string::npos) << p[0].found;
+}
+
 TEST(ScenarioLoader, LogRateMustBeAWholeMultipleOfTheStep) {
   const auto p = Problems(Replace(kBox, "log_rate_hz: 100", "log_rate_hz: 300"));
   ASSERT_EQ(p.size(), 1u);
