@@ -24,3 +24,7 @@ target_link_libraries(vesselsim_bench_panel_method PRIVATE vesselsim_hydro bench
 add_executable(vesselsim_bench_firmware firmware_mission_bench.cpp)
 target_link_libraries(vesselsim_bench_firmware PRIVATE vesselsim_record benchmark::benchmark vesselsim_warnings)
 target_compile_definitions(vesselsim_bench_firmware PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(vesselsim_bench_chop chop_bench.cpp)
+target_link_libraries(vesselsim_bench_chop PRIVATE vesselsim_sim benchmark::benchmark vesselsim_warnings)
+target_compile_definitions(vesselsim_bench_chop PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -71,12 +71,12 @@ std::vector<int> Partition(const std::vector<Vec3>& points, int count, std::vect
 
 }  // namespace
 
-HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations, double deep_group_depth)
-    : per_cluster_(stations == kPerCluster), deep_group_depth_(deep_group_depth) {
+HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations)
+    : vertices_B_(mesh_B.vertices), per_vertex_(stations == kPerVertex) {
   SortTriangles(mesh_B);
   BuildClusters();
   BuildGroups();
-  PlaceStations(std::max(1, stations));
+  PlaceStations(per_vertex_ ? kDefaultStations : std::max(1, stations));
   MeasureRadii();
 }
 
@@ -86,7 +86,8 @@ void HullPressureIntegrator::SortTriangles(const TriangleMesh& mesh_B) {
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) {
-      unsorted[i].r[k] = mesh_B.vertices[mesh_B.triangles[i][k]];
+      unsorted[i].v[k] = static_cast<std::size_t>(mesh_B.triangles[i][k]);
+      unsorted[i].r[k] = mesh_B.vertices[unsorted[i].v[k]];
       lo = lo.cwiseMin(unsorted[i].r[k]);
       hi = hi.cwiseMax(unsorted[i].r[k]);
     }
@@ -179,16 +180,18 @@ void HullPressureIntegrator::MeasureRadii() {
     area += a;
     group_radius_ += a * grp.half.norm();
     for (std::size_t c = grp.begin; c < grp.end; ++c) {
-      double ac = 0;
-      for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) ac += triangles_[i].S.norm();
-      cluster_radius_ += ac * clusters_[c].half.norm();
+      for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) {
+        const Triangle& t = triangles_[i];
+        const double edges = (t.r[1] - t.r[0]).norm() + (t.r[2] - t.r[1]).norm() + (t.r[0] - t.r[2]).norm();
+        edge_length_ += t.S.norm() * edges / 3;
+      }
     }
     station_radius_ += a * ((grp.centre - stations_[static_cast<std::size_t>(grp.station)]).norm() + grp.half.norm());
   }
   if (area > 0) {
     group_radius_ /= area;
     station_radius_ /= area;
-    cluster_radius_ /= area;
+    edge_length_ /= area;
   }
 }
 
@@ -350,6 +353,10 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
   const auto fields_at = [&](const Vec3& centre_B, int station) {
     return Linearise(expansion[static_cast<std::size_t>(station)], centre_B, pose);
   };
+  if (per_vertex_) {
+    IntegratePerVertex(pose, waves, t, reach, scratch, sum, stats);
+    return;
+  }
   WetSums unused;  // only calm water gathers wholly wet parts for the end
   for (const Cluster& g : groups_) {
     // Cheap cull before any wave model: the box cannot reach the highest crest.
@@ -357,11 +364,7 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
       ++stats.dry_groups;
       continue;
     }
-    if (per_cluster_) {
-      IntegrateGroupPerCluster(g, pose, waves, t, reach, sum, stats);
-    } else {
-      IntegrateGroup<false>(g, fields_at, sum, unused, stats);
-    }
+    IntegrateGroup<false>(g, fields_at, sum, unused, stats);
   }
 }
 
@@ -369,7 +372,7 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
                                               std::vector<WaveExpansion>& expansion, PressureStats& stats) const {
   expansion.resize(stations_.size());
   int wet_stations = 0;
-  for (std::size_t s = 0; s < (per_cluster_ ? 0 : stations_.size()); ++s) {
+  for (std::size_t s = 0; s < stations_.size(); ++s) {
     const Vec3 at = pose.R_NB * stations_[s] + pose.p_NB_N;
     // A station farther above the mean level than any wave can reach serves only dry groups.
     if (at.z() + reach + station_radius_ < 0) continue;
@@ -387,38 +390,58 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
   }
 }
 
-void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Pose& pose, const WaveField& waves,
-                                                      double t, double reach, Wrench& sum,
-                                                      PressureStats& stats) const {
-  // The exact field and its gradient at a box's centre, for seas whose shortest waves are short for the
-  // hull's groups.
-  const auto exact_at = [&](const Vec3& centre_B) {
-    return Linearise(waves.Expand(pose.R_NB * centre_B + pose.p_NB_N, t), centre_B, pose);
+void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach,
+                                                Scratch& scratch, Wrench& sum, PressureStats& stats) const {
+  // The clusters a crest can reach, and their vertices, each to be evaluated once.
+  const auto out_of_reach = [&](const Cluster& c) {
+    return (pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0;
   };
-  WetSums unused;
-  {
-    // A group wholly below the depth where the short waves have died away takes one expansion.
-    ++stats.wave_expansions;
-    // The pair is captured whole: clang before 16 cannot capture structured bindings in a lambda.
-    const auto at = exact_at(g.centre);
-    const auto& depth = at.first;
-    if (depth.At(g.centre) - depth.gradient.cwiseAbs().dot(g.half) >= deep_group_depth_) {
-      IntegrateGroup<false>(g, [&](const Vec3&, int) { return at; }, sum, unused, stats);
-      return;
-    }
-  }
-  for (std::size_t ci = g.begin; ci < g.end; ++ci) {
-    const Cluster& c = clusters_[ci];
-    if ((pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0) {
-      ++stats.dry_clusters;
+  scratch.reached.clear();
+  scratch.vertex.clear();
+  scratch.slot.assign(vertices_B_.size(), -1);
+  for (const Cluster& g : groups_) {
+    if (out_of_reach(g)) {
+      ++stats.dry_groups;
       continue;
     }
-    ++stats.wave_expansions;
-    const auto at = exact_at(c.centre);
-    Cluster single = c;  // a group of one cluster: the same classification and integration
-    single.begin = ci;
-    single.end = ci + 1;
-    IntegrateGroup<false>(single, [&](const Vec3&, int) { return at; }, sum, unused, stats);
+    for (std::size_t ci = g.begin; ci < g.end; ++ci) {
+      if (out_of_reach(clusters_[ci])) {
+        ++stats.dry_clusters;
+        continue;
+      }
+      scratch.reached.push_back(ci);
+      for (std::size_t i = clusters_[ci].begin; i < clusters_[ci].end; ++i) {
+        for (std::size_t v : triangles_[i].v) {
+          if (scratch.slot[v] >= 0) continue;
+          scratch.slot[v] = static_cast<int>(scratch.vertex.size());
+          scratch.vertex.push_back(v);
+        }
+      }
+    }
+  }
+  const std::size_t n = scratch.vertex.size();
+  for (auto* column : {&scratch.x, &scratch.y, &scratch.z, &scratch.zeta, &scratch.q}) column->resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Vec3 p = pose.R_NB * vertices_B_[scratch.vertex[j]] + pose.p_NB_N;
+    scratch.x[j] = p.x();
+    scratch.y[j] = p.y();
+    scratch.z[j] = p.z();
+  }
+  waves.Heads(scratch.x.data(), scratch.y.data(), scratch.z.data(), n, t, scratch.zeta.data(), scratch.q.data());
+  stats.wave_points += n;
+  for (std::size_t ci : scratch.reached) {
+    ++stats.clipped_clusters;
+    for (std::size_t i = clusters_[ci].begin; i < clusters_[ci].end; ++i) {
+      const Triangle& tri = triangles_[i];
+      std::array<double, 3> d, h;
+      for (int k = 0; k < 3; ++k) {
+        const auto j = static_cast<std::size_t>(scratch.slot[tri.v[k]]);
+        d[k] = scratch.z[j] + scratch.zeta[j];
+        h[k] = scratch.z[j] + scratch.q[j];
+      }
+      AddTriangle<false>(tri, d, h, sum);
+    }
+    stats.clipped_triangles += clusters_[ci].end - clusters_[ci].begin;
   }
 }
 

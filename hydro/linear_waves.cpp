@@ -195,4 +195,14 @@ WaveExpansion LinearWaveField::Expand(const Vec3& p, double t) const {
   return e;
 }
 
+void LinearWaveField::Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
+                            double* q) const {
+  detail::SumHeads(table_.View(), x, y, z, n, t, zeta, q);
+  const double r = Ramp(t);
+  for (std::size_t j = 0; j < n; ++j) {
+    zeta[j] *= r;
+    q[j] *= r;
+  }
+}
+
 }  // namespace vesselsim::hydro

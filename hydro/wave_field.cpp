@@ -16,4 +16,12 @@ double WaveExpansion::HeadAt(const Vec3& p_N, Vec3* gradient) const {
   return head + head_gradient.dot(d) + 0.5 * d.dot(hd);
 }
 
+void WaveField::Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
+                      double* q) const {
+  for (std::size_t j = 0; j < n; ++j) {
+    zeta[j] = Elevation(x[j], y[j], t);
+    q[j] = DynamicHead(Vec3(x[j], y[j], z[j]), t);
+  }
+}
+
 }  // namespace vesselsim::hydro

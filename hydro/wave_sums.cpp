@@ -10,6 +10,7 @@ struct ScalarMath {
   static double Broadcast(double x) { return x; }
   static double Load(const double* p) { return *p; }
   static double Exp(double x) { return std::exp(x); }
+  static double Cos(double x) { return std::cos(x); }
   static void SinCos(double x, double* s, double* c) {
     *s = std::sin(x);
     *c = std::cos(x);
@@ -49,10 +50,19 @@ WaveSums SumComponentsScalar(const ComponentArrays& c, double x, double y, doubl
   return SumComponentsWith<double, ScalarMath>(c, x, y, z, t);
 }
 
+void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
+                    double t, double* zeta, double* q) {
+  SumHeadsWith<double, ScalarMath>(c, x, y, z, n, t, zeta, q);
+}
+
 #ifndef VESSELSIM_HAVE_AVX2_WAVE_SUMS
 bool HaveSimdWaveSums() { return false; }
 WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
   return SumComponentsScalar(c, x, y, z, t);
+}
+void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
+                  double t, double* zeta, double* q) {
+  SumHeadsScalar(c, x, y, z, n, t, zeta, q);
 }
 #else
 bool HaveSimdWaveSums() {
@@ -63,6 +73,15 @@ bool HaveSimdWaveSums() {
 
 WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, double t) {
   return HaveSimdWaveSums() ? SumComponentsAvx2(c, x, y, z, t) : SumComponentsScalar(c, x, y, z, t);
+}
+
+void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,
+              double* zeta, double* q) {
+  if (HaveSimdWaveSums()) {
+    SumHeadsAvx2(c, x, y, z, n, t, zeta, q);
+  } else {
+    SumHeadsScalar(c, x, y, z, n, t, zeta, q);
+  }
 }
 
 }  // namespace vesselsim::hydro::detail

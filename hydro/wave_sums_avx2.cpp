@@ -15,6 +15,7 @@ struct Avx2Math {
   // SLEEF's 3.5-ULP sin/cos and 1-ULP exp (the scalar build's libm is within 1 ULP; the test of the
   // two builds allows for the difference).
   static __m256d Exp(__m256d x) { return Sleef_expd4_u10avx2(x); }
+  static __m256d Cos(__m256d x) { return Sleef_cosd4_u35avx2(x); }
   static void SinCos(__m256d x, __m256d* s, __m256d* c) {
     const Sleef___m256d_2 sc = Sleef_sincosd4_u35avx2(x);
     *s = sc.x;
@@ -32,6 +33,11 @@ struct Avx2Math {
 
 WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
   return SumComponentsWith<__m256d, Avx2Math>(c, x, y, z, t);
+}
+
+void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
+                  double t, double* zeta, double* q) {
+  SumHeadsWith<__m256d, Avx2Math>(c, x, y, z, n, t, zeta, q);
 }
 
 }  // namespace vesselsim::hydro::detail

@@ -1,6 +1,6 @@
 // The body of SumComponents for one lane type V (double, or a vector of doubles with GCC/clang
 // vector-extension arithmetic) and its math M (M::SinCos(x, &s, &c), M::Exp(x), M::Load(p),
-// M::Broadcast(x), M::Sum(v)). Included by wave_sums.cpp and wave_sums_avx2.cpp only.
+// M::Broadcast(x), M::Sum(v), M::Cos(x)). Included by wave_sums.cpp and wave_sums_avx2.cpp only.
 //
 // Component i: theta = w t - kx x - ky y + phase, zeta = a cos(theta); below the mean level the head is
 // q = a cos(theta) ch(z) and the velocity a w (cs(z) cos(theta) along b, -ss(z) sin(theta) down), with
@@ -57,4 +57,26 @@ WaveSums SumComponentsWith(const ComponentArrays& c, double x, double y, double 
   return {M::Sum(z),  M::Sum(zx),  M::Sum(zy),  M::Sum(zxx), M::Sum(zxy), M::Sum(zyy), M::Sum(q),  M::Sum(qx),
           M::Sum(qy), M::Sum(qz),  M::Sum(qxx), M::Sum(qxy), M::Sum(qyy), M::Sum(qxz), M::Sum(qyz), M::Sum(qzz),
           M::Sum(u),  M::Sum(v),   M::Sum(w),   M::Sum(ut),  M::Sum(vt),  M::Sum(wt)};
+}
+
+// zeta and q only, point by point (the hull pressure's per-vertex evaluation).
+template <class V, class M>
+void SumHeadsWith(const ComponentArrays& c, const double* x, const double* y, const double* zp, std::size_t n,
+                  double t, double* zeta, double* q) {
+  const V T = M::Broadcast(t);
+  for (std::size_t j = 0; j < n; ++j) {
+    const V X = M::Broadcast(x[j]), Y = M::Broadcast(y[j]), Z = M::Broadcast(zp[j]);
+    V zs = M::Broadcast(0.0), qs = M::Broadcast(0.0);
+    for (std::size_t i = 0; i < c.size; i += M::kWidth) {
+      const V theta =
+          M::Load(c.omega + i) * T - M::Load(c.kx + i) * X - M::Load(c.ky + i) * Y + M::Load(c.phase + i);
+      const V ac = M::Load(c.a + i) * M::Cos(theta);
+      const V ea = M::Exp(-(M::Load(c.k + i) * Z));
+      const V ch = (ea + M::Load(c.bottom + i) / ea) * M::Load(c.inv_c1 + i);
+      zs += ac;
+      qs += ac * ch;
+    }
+    zeta[j] = M::Sum(zs);
+    q[j] = M::Sum(qs);
+  }
 }

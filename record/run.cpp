@@ -439,8 +439,13 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& 
   if (waves && rec.response.heave.size() >= 16) j.update(ResponseJson(m, rec.response, m.log_every * m.dt, m.run.response_from_s));
   if (!m.warnings.empty()) j["warnings"] = m.warnings;
   if (waves) {
-    j["wave_model"] = {{"stations", m.wave_stations}, {"estimated_rms_error_m", m.wave_model_error_m},
+    // estimated_error is estimated_rms_error_m under the name issue 13's contract gives it.
+    j["wave_model"] = {{"method", m.wave_method},
+                       {"stations", m.wave_stations},
+                       {"estimated_rms_error_m", m.wave_model_error_m},
+                       {"estimated_error", m.wave_model_error_m},
                        {"tolerance_m", m.wave_model_tolerance_m}};
+    if (m.wave_method == "vertices") j["wave_model"]["points"] = m.wave_points;
   }
   if (!r.decay_error.empty()) j["decay_error"] = r.decay_error;
   if (m.autopilot) j["autopilot"] = AutopilotJson(m, log.analysed());

@@ -170,30 +170,19 @@ void ChooseWaveStations(Model& m) {
     error = hydro::RmsWaveModelError(sea->components(), chosen->StationRadius(), chosen->GroupRadius());
     if (error <= m.wave_model_tolerance_m || chosen->StationCount() >= chosen->GroupCount()) break;
   }
+  m.wave_method = "stations";
   if (error > m.wave_model_tolerance_m) {
-    // Short waves for the groups: expand about every cluster (exact to first order within a cluster),
-    // slower in proportion to the number of clusters times the number of components.
-    // Below some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one
-    // expansion: the shallowest depth where the group linearisation's RMS error is within tolerance.
-    const hydro::HullPressureIntegrator probe(m.hull_B, hydro::HullPressureIntegrator::kPerCluster);
-    const auto deep_error = [&](double depth) {
-      double sum = 0;
-      for (const auto& c : sea->components()) {
-        const double kr = c.k * probe.GroupRadius();
-        const double e = c.amplitude * std::exp(-c.k * depth) * std::min(2.0, kr * kr / 2);
-        sum += 0.5 * e * e;
-      }
-      return std::sqrt(sum);
-    };
-    double deep = 0;
-    while (deep < 100 && deep_error(deep) > m.wave_model_tolerance_m) deep += 0.01;
-    chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerCluster, deep);
-    error = std::max(hydro::RmsWaveModelError(sea->components(), 0.0, chosen->ClusterRadius()), deep_error(deep));
-    m.warnings.push_back("the sea's short waves need the wave field at every hull cluster (" +
-                         std::to_string(chosen->StationCount()) + " points a step): slower");
+    // Short waves for the groups: sum the components at every vertex a crest can reach, exactly what the
+    // reference evaluation does; what is left is the mesh's linear interpolation between vertices.
+    chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
+    error = hydro::RmsWaveModelError(sea->components(), 0.0, chosen->EdgeLength() / 2);
+    m.wave_method = "vertices";
+    m.warnings.push_back("the sea's short waves need the wave field at every hull vertex a crest can reach (of " +
+                         std::to_string(chosen->VertexCount()) + "): slower");
   }
   m.pressure = chosen;
-  m.wave_stations = static_cast<int>(chosen->StationCount());
+  m.wave_stations = chosen->PerVertex() ? 0 : static_cast<int>(chosen->StationCount());
+  m.wave_points = chosen->PerVertex() ? static_cast<int>(chosen->VertexCount()) : 0;
   m.wave_model_error_m = error;
   if (error > m.wave_model_tolerance_m) {
     double k_max = 0;

@@ -205,5 +205,39 @@ TEST(FroudeKrylov, StationModelStaysWithinItsErrorBoundOnTheSwathHull) {
   RecordProperty("mean_force_error_N", std::to_string(typical));
 }
 
+TEST(FroudeKrylov, PerVertexModeIsTheReferenceEvaluationInRiverChop) {
+  // Tp 1 s chop (wavelengths 0.2 to 1.6 m) on the twin hull is too short for expansions; per-vertex mode
+  // sums the components (by SIMD) at the very vertices the reference does, so the two agree to round-off
+  // at any pose, and a hull lifted clear of any crest evaluates nothing.
+  TriangleMesh hull;
+  for (double y : {-0.4, 0.4}) {
+    hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
+    for (double x : {-0.42, 0.42}) hull.Append(MakeCylinder(Vec3(x, y, 0.145), Vec3(x, y, -0.2), 0.055, 24, 7));
+  }
+  const HullPressureIntegrator integrator(hull, HullPressureIntegrator::kPerVertex);
+  SeaSpec chop = BenchmarkSea(4);
+  chop.hs = 0.1;
+  chop.tp = 1.0;
+  const LinearWaveField sea(DrawSea(chop, 2.0, kG), 2.0, 0.0);
+  const double rho_g = 1000 * kG;
+  HullPressureIntegrator::Scratch scratch;
+  for (int i = 0; i < 8; ++i) {
+    const double t = 0.71 * i;
+    const Pose pose{RotationFromEuler(0.1 * std::sin(t), 0.08 * std::cos(t), 0.3 * i), Vec3(0.2 * t, -0.1, -0.02)};
+    PressureStats stats;
+    const Wrench fast = integrator.PressureWrench(pose, rho_g, sea, t, &stats, &scratch);
+    const Wrench exact = integrator.PressureWrenchReference(pose, rho_g, sea, t);
+    const double scale = exact.force_B.norm();
+    EXPECT_NEAR((fast.force_B - exact.force_B).norm(), 0.0, 1e-10 * scale) << t;
+    EXPECT_NEAR((fast.torque_B - exact.torque_B).norm(), 0.0, 1e-10 * scale) << t;
+    EXPECT_GT(stats.wave_points, 0u);
+    EXPECT_LE(stats.wave_points, integrator.VertexCount());
+  }
+  PressureStats lifted;
+  const Pose high{Mat3::Identity(), Vec3(0, 0, -1.0 - sea.MaxElevation())};
+  EXPECT_EQ(integrator.PressureWrench(high, rho_g, sea, 1.0, &lifted).force_B.norm(), 0.0);
+  EXPECT_EQ(lifted.wave_points, 0u);
+}
+
 }  // namespace
 }  // namespace vesselsim::hydro

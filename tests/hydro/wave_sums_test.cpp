@@ -53,6 +53,17 @@ TEST(WaveSums, SimdKernelEqualsTheScalarOneToRoundOff) {
         for (std::size_t f = 0; f < scalar.size(); ++f) {
           EXPECT_NEAR(simd[f], scalar[f], 1e-13 * scale) << "n " << n << " depth " << depth << " sum " << f;
         }
+        double zeta[2], q[2];
+        double zeta_simd[2], q_simd[2];
+        const double xs[2] = {x, -x}, ys[2] = {y, 0.5 * y}, zs[2] = {z, 0.3};
+        detail::SumHeadsScalar(table.View(), xs, ys, zs, 2, t, zeta, q);
+        detail::SumHeadsAvx2(table.View(), xs, ys, zs, 2, t, zeta_simd, q_simd);
+        EXPECT_NEAR(zeta[0], scalar[0], 1e-13 * scale);  // the heads kernel is the full kernel's z and q
+        EXPECT_NEAR(q[0], scalar[6], 1e-13 * scale);
+        for (int j = 0; j < 2; ++j) {
+          EXPECT_NEAR(zeta_simd[j], zeta[j], 1e-13 * scale);
+          EXPECT_NEAR(q_simd[j], q[j], 1e-13 * scale);
+        }
       }
     }
   }

@@ -24,6 +24,10 @@
 //   makes irregular seas affordable; the error is bounded by the expansion's third-order remainder,
 //   sum a k^3 R^3 / 6 (R the station radius), plus the linearisation within a group,
 //   sum a k^2 r^2 / 2 (r the group radius): see MaxWaveModelError().
+//   Seas too short for that (river chop on a small hull): the components are summed exactly at every
+//   vertex of every cluster a crest can reach (by SIMD, LinearWaveField::Heads) and every such
+//   triangle is clipped and integrated; this is the reference's own evaluation, so its only error is
+//   the mesh's linear interpolation of the head between vertices, sum a (k l)^2 / 8 (l the edge).
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -41,7 +45,8 @@ struct PressureStats {
   std::size_t dry_clusters = 0;      // skipped
   std::size_t clipped_clusters = 0;  // integrated triangle by triangle
   std::size_t clipped_triangles = 0;  // in clipped clusters, whether the waterline crosses them or not
-  std::size_t wave_expansions = 0;   // stations where the wave field was evaluated
+  std::size_t wave_expansions = 0;   // stations where the wave field was expanded
+  std::size_t wave_points = 0;       // vertices where it was summed exactly (per-vertex mode)
   // Mean orbital velocity and acceleration of the water over the wet stations [m/s, m/s^2], NED: what
   // the damping and the wave-inertia (added-mass) forces see.
   Vec3 water_velocity_N = Vec3::Zero();
@@ -55,19 +60,23 @@ class HullPressureIntegrator {
   static constexpr int kTrianglesPerCluster = 4;  // chosen by bench/decay_run_bench.cpp
   static constexpr int kClustersPerGroup = 8;   // bench/wave_run_bench.cpp: waves' group linearisation
   static constexpr int kDefaultStations = 4;  // wave expansions per step (bench/wave_run_bench.cpp)
-  static constexpr int kPerCluster = 0;       // `stations` value: expand about every cluster instead
+  static constexpr int kPerVertex = 0;  // `stations` value: sum the field at every reachable vertex
 
   // `stations`: how many points the wave field is expanded about; as many as there are groups makes
-  // every group its own station (see ChooseWaveStations in sim/).
-  // In per-cluster mode, groups wholly deeper than `deep_group_depth` [m] (where the short waves have
-  // died away) still take one expansion about their centre.
-  explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations,
-                                  double deep_group_depth = 1e300);
+  // every group its own station (see ChooseWaveStations in sim/). kPerVertex keeps kDefaultStations
+  // stations only for the mean water motion (PressureStats).
+  explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations);
 
   // The wave expansions of one evaluation, kept by the caller so that a step allocates nothing.
   // Copyable; one per thread that evaluates.
   struct Scratch {
     std::vector<WaveExpansion> expansion;
+    // Per-vertex mode: the clusters a crest can reach, each vertex's slot in the point arrays (-1: not
+    // needed this step), the points in NED and the field there.
+    std::vector<std::size_t> reached;
+    std::vector<int> slot;
+    std::vector<std::size_t> vertex;
+    std::vector<double> x, y, z, zeta, q;
   };
   // Pressure wrench (hydrostatic + Froude-Krylov) about the body origin in body axes.
   // rho_g = water density * gravity [N/m^3]. Without `scratch` a local one is used.
@@ -82,14 +91,17 @@ class HullPressureIntegrator {
   // group's centre to its corners [m]: the R and r of the error estimate.
   double StationRadius() const { return station_radius_; }
   double GroupRadius() const { return group_radius_; }
-  std::size_t StationCount() const { return per_cluster_ ? clusters_.size() : stations_.size(); }
-  bool PerCluster() const { return per_cluster_; }
-  double ClusterRadius() const { return cluster_radius_; }
+  std::size_t StationCount() const { return stations_.size(); }
+  bool PerVertex() const { return per_vertex_; }
+  std::size_t VertexCount() const { return vertices_B_.size(); }
+  // Area-weighted mean edge length [m]: the l of the per-vertex mode's interpolation error.
+  double EdgeLength() const { return edge_length_; }
   std::size_t GroupCount() const { return groups_.size(); }
 
  private:
   struct Triangle {
     std::array<Vec3, 3> r;   // [m] body frame
+    std::array<std::size_t, 3> v{};  // indices into vertices_B_
     Vec3 S = Vec3::Zero();   // [m^2] vector area
     Vec3 sum = Vec3::Zero(); // [m] r0 + r1 + r2
   };
@@ -149,19 +161,19 @@ class HullPressureIntegrator {
   // mean water motion over the wet ones.
   void ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach,
                         std::vector<WaveExpansion>& expansion, PressureStats& stats) const;
-  void IntegrateGroupPerCluster(const Cluster& g, const Pose& pose, const WaveField& waves, double t, double reach,
-                                Wrench& sum, PressureStats& stats) const;
+  void IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach, Scratch& scratch,
+                          Wrench& sum, PressureStats& stats) const;
   // Depth d = z + zeta and head h = z + q linearised about a body point from an expansion (its station's,
   // or its own), in body coordinates.
   static std::pair<LinearField, LinearField> Linearise(const WaveExpansion& e, const Vec3& centre_B, const Pose& pose);
 
+  std::vector<Vec3> vertices_B_;  // [m] the mesh's vertices, shared by its triangles
   std::vector<Triangle> triangles_;
   std::vector<Cluster> clusters_;  // level 0
   std::vector<Cluster> groups_;    // level 1
   std::vector<Vec3> stations_;     // [m] body frame
-  double station_radius_ = 0, group_radius_ = 0, cluster_radius_ = 0;
-  bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
-  double deep_group_depth_ = 1e300;
+  double station_radius_ = 0, group_radius_ = 0, edge_length_ = 0;
+  bool per_vertex_ = false;  // waves: the field is summed at every vertex a crest can reach
 };
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,

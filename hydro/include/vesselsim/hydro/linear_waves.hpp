@@ -66,6 +66,8 @@ class LinearWaveField final : public WaveField {
   double DynamicHead(const Vec3& p_N, double t) const override;
   Vec3 Velocity(const Vec3& p_N, double t) const override;
   WaveExpansion Expand(const Vec3& p_N, double t) const override;
+  void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
+             double* q) const override;
   double MaxElevation() const override { return max_elevation_; }
 
   const std::vector<WaveComponent>& components() const { return components_; }

@@ -6,6 +6,7 @@
 // point at NED depth z is under water when z + zeta > 0. The pressure head is p / (rho g): z for calm
 // water, z plus the dynamic head q of the incident waves otherwise.
 #include <Eigen/Core>
+#include <cstddef>
 
 #include "vesselsim/hydro/geometry.hpp"
 
@@ -46,6 +47,10 @@ class WaveField {
   virtual Vec3 Velocity(const Vec3& p_N, double t) const = 0;
   // The Taylor model about p.
   virtual WaveExpansion Expand(const Vec3& p_N, double t) const = 0;
+  // zeta at (x_j, y_j) and q at (x_j, y_j, z_j) for n NED points at once: by default point by point
+  // through Elevation and DynamicHead; a field of many components does it faster.
+  virtual void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
+                     double* q) const;
   // An upper bound of |zeta| over all x, y, t: lets the pressure integration skip hull parts that
   // cannot be reached by the water.
   virtual double MaxElevation() const = 0;

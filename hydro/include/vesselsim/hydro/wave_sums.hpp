@@ -45,9 +45,17 @@ struct WaveSums {
 
 // At NED point (x, y, z) and time t, without the ramp.
 WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, double t);
-// The two builds of the kernel, for tests that hold them against each other.
+// The elevation zeta at (x_j, y_j) and the dynamic head q at (x_j, y_j, z_j) of n points, without the
+// ramp: what the hull pressure needs at every vertex in seas too short for expansions.
+void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,
+              double* zeta, double* q);
+// The two builds of the kernels, for tests that hold them against each other.
+bool HaveSimdWaveSums();  // the CPU and the build have the AVX2 kernels
 WaveSums SumComponentsScalar(const ComponentArrays& c, double x, double y, double z, double t);
-bool HaveSimdWaveSums();  // the CPU and the build have the AVX2 kernel
 WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double z, double t);
+void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
+                    double t, double* zeta, double* q);
+void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
+                  double t, double* zeta, double* q);
 
 }  // namespace vesselsim::hydro::detail

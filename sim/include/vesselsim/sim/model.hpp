@@ -156,9 +156,11 @@ struct Model {
   std::vector<scenario::SurfacePart> surface_parts;
   std::vector<scenario::MassItem> mass_items_V;
   std::vector<std::string> warnings;   // valid but doubtful input (a sea too steep for linear theory)
-  // The wave model of the pressure integration: how many stations, and its estimated RMS error in
-  // pressure head against evaluating every component at every vertex (hull_pressure.hpp).
-  int wave_stations = 0;
+  // The wave model of the pressure integration (hull_pressure.hpp): "stations" (expansions about
+  // wave_stations points) or "vertices" (the components summed at each of wave_points hull vertices,
+  // those a crest can reach), and its estimated RMS error in pressure head against the exact field.
+  std::string wave_method = "stations";
+  int wave_stations = 0, wave_points = 0;
   double wave_model_error_m = 0, wave_model_tolerance_m = 0;
   RunConfig run;                       // the run driver's part (record/)
 };
