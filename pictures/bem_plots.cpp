@@ -52,26 +52,17 @@ std::vector<std::array<int, 2>> MainCouplings(const std::vector<Mat6>& samples) 
   return out;
 }
 
-// Room above the curves for the legend, which PLplot draws inside the top right corner of a panel
-// (render/plot.hpp): the data keep the lower part. Measured on these 1200-pixel-wide PNGs, a legend
-// row is about 28 px and its box 14 px more; a panel's plot area is 0.85 / n - 0.13 of the image height
-// for n > 1 panels (0.76 for one), as render/plot.cpp lays them out.
-void LeaveRoomForLegend(Panel& p, int panels, int height) {
+// Every quantity here is read against zero: the y axis starts there (or below, for a negative
+// coupling). The legend finds its own room (render/plot.hpp).
+void StartAtZero(Panel& p) {
   double lo = 1e300, hi = -1e300;
-  int entries = 0;
   for (const Series& s : p.series) {
-    entries += !s.label.empty();
     for (double y : s.y) {
       if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
     }
   }
-  if (!(hi > lo) || p.log_y || entries == 0) return;
-  const double area = (panels > 1 ? 0.85 / panels - 0.13 : 0.76) * height;  // [px]
-  const double legend = std::min(0.6, (28.0 * entries + 20.0) / area);      // fraction of the plot area
-  lo = std::min(lo, 0.0);  // every quantity here is read against zero
-  // The panel pads its range by 5 % on each side; the legend's fraction is of the padded range.
-  const double span = (hi - lo) / (1.0 - legend);
-  p.y_range = std::array<double, 2>{lo, lo + span};
+  if (!(hi > lo) || p.log_y) return;
+  p.y_range = std::array<double, 2>{std::min(lo, 0.0), std::max(hi, 0.0)};
 }
 
 // Values below 1e-9 of the panel's largest are rounding (a coupling that symmetry makes zero): drawn as
@@ -95,7 +86,7 @@ std::string Write(const std::string& dir, const std::string& name, std::vector<P
   const int height = n == 1 ? 600 : n == 2 ? 900 : 420 * n;
   for (Panel& p : panels) {
     ClearRounding(p);
-    LeaveRoomForLegend(p, n, height);
+    StartAtZero(p);
   }
   const std::string path = (fs::path(dir) / name).string();
   render::WritePlot(path, panels, 1200, height);

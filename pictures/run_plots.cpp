@@ -96,7 +96,7 @@ std::vector<std::string> WriteRunPlots(const sim::Model& m, const record::RunRes
   files.push_back(Write(dir, "motions.png",
                         {{"heave", "t [s]", "heave [m]", {Column(log, "heave_m", "heave", 0)}},
                          {"roll and pitch", "t [s]", "angle [deg]", {Column(log, "roll_deg", "roll", 0), Column(log, "pitch_deg", "pitch", 1)}},
-                         {"heading", "t [s]", "yaw [deg]", {Column(log, "yaw_deg", "yaw (true)", 0)}}},
+                         {"heading", "t [s]", "heading [deg]", {Heading(log, "yaw_deg", "true heading", 0)}}},
                         900));
   if (r.decay) files.push_back(Write(dir, "decay.png", {DecayPanel(m, *r.decay, log)}));
   if (r.summary.contains("spectra")) {
@@ -115,7 +115,7 @@ std::vector<std::string> WriteRunPlots(const sim::Model& m, const record::RunRes
   if (m.autopilot) {
     files.push_back(Write(dir, "heading.png",
                           {{"heading and its set point", "t [s]", "heading [deg]",
-                            {Heading(log, "heading_meas_deg", "compass (what the autopilot sees)", 2),
+                            {Heading(log, "heading_meas_deg", "compass (autopilot)", 2),
                              Heading(log, "yaw_deg", "true heading", 0),
                              Heading(log, "heading_ref_deg", "set point", 1, Series::Style::kDashed)}},
                            {"commands", "t [s]", "force [N], moment [N m]",
