@@ -10,6 +10,7 @@
 #include "jobs_option.hpp"
 #include "progress_line.hpp"
 #include "run_folder.hpp"
+#include "staged_folder.hpp"
 #include "vesselsim/experiments/damping_calibration.hpp"
 #include "vesselsim/record/csv_table.hpp"
 #include "vesselsim/scenario/scenario.hpp"
@@ -54,10 +55,10 @@ experiments::MeasuredDecay ReadMeasured(const CalibrateArgs& a) {
 }
 
 void PrintCalibration(const CalibrateArgs& a, const std::string& name, const experiments::CalibrationResult& r,
-                      const RunFolder& folder, std::ostream& out) {
+                      const StagedFolder& folder, std::ostream& out) {
   out << "vesselsim calibrate: " << name << ", " << a.signal << ", " << r.runs << " runs\n"
       << "  misfit (RMS of peaks / first peak): " << r.initial_misfit << " before, " << r.final_misfit << " after\n"
-      << r.yaml << "  wrote " << folder.Path("damping.yaml") << "\n";
+      << r.yaml << "  wrote " << folder.FinalPath("damping.yaml") << "\n";
   if (r.linear <= 0 || (!a.linear_only && r.quadratic <= 0)) {
     out << "  note: a coefficient sits at its lower bound 0: the scenario's other damping alone already takes\n"
            "  the measured decay or more (free it with --linear-only off, or lower the fixed coefficient)\n";
@@ -89,18 +90,19 @@ int DoCalibrate(const CalibrateArgs& a, std::ostream& out, std::ostream& err) {
   o.fit_quadratic = !a.linear_only;
   o.fit_inertia = a.inertia;
   o.threads = CheckedJobs(a.jobs);
-  ProbeOutputFolder(OutputFolder(a.out_dir, scenario.name + "_calibration"));  // before the work: a folder that cannot be written costs nothing
+  // Before the work (a folder that cannot be written costs nothing), published whole (staged_folder.hpp).
+  StagedFolder folder(OutputFolder(a.out_dir, scenario.name + "_calibration"), {"calibration.json"});
   const experiments::CalibrationResult r = [&] {
     ProgressLine progress(err, "calibrate", "trial runs at most", !a.quiet);
     o.progress = [&](std::size_t done, std::size_t total) { progress.Update(static_cast<double>(done), static_cast<double>(total)); };
     return experiments::CalibrateDamping(scenario, measured, o);
   }();
-  const RunFolder folder(a.out_dir, scenario.name + "_calibration");
   const nlohmann::json j = {{"signal", a.signal}, {"linear", r.linear}, {"quadratic", r.quadratic},
                             {"added_inertia", r.added_inertia}, {"initial_misfit", r.initial_misfit},
                             {"final_misfit", r.final_misfit}, {"runs", r.runs}};
   folder.Write("calibration.json", j.dump(2) + "\n");
   folder.Write("damping.yaml", r.yaml);
+  folder.PublishWithSummary(CommandSummary("calibrate", a.scenario));
   if (!a.quiet) PrintCalibration(a, scenario.name, r, folder, out);
   return kOk;
 }

@@ -18,9 +18,9 @@
 // The work returns an exit code (command.hpp: kOk, kAbnormal, kPicturesFailed, 128 + a signal) and reports bad input
 // by throwing scenario::InputError (CommandLineError(flag, expected, found) for an option): it is
 // caught here, once, and exits 2; a file that could not be written (record::WriteError) exits 5.
-// Output folders are a RunFolder (run_folder.hpp), created only once the work succeeded, so that bad
-// input writes nothing; `run`'s is a StagedFolder (staged_folder.hpp), probed and locked before the
-// simulation, filled in a staging folder and published whole.
+// Output folders of results (run, rao, calibrate, manoeuvre) are a StagedFolder (staged_folder.hpp),
+// probed and locked before the work, filled in a staging folder and published whole with a
+// summary.json naming the run and its files, so that bad input or a failure publishes nothing.
 #include "cli.hpp"
 
 #include <optional>

@@ -10,6 +10,7 @@
 #include "number_list.hpp"
 #include "progress_line.hpp"
 #include "run_folder.hpp"
+#include "staged_folder.hpp"
 #include "vesselsim/experiments/manoeuvre.hpp"
 #include "vesselsim/scenario/scenario.hpp"
 
@@ -17,7 +18,7 @@ namespace vesselsim::app {
 namespace {
 
 void PrintManoeuvre(const std::string& type, const std::string& name, const std::vector<experiments::ManoeuvreTest>& tests,
-                    const RunFolder& folder, std::ostream& out) {
+                    const StagedFolder& folder, std::ostream& out) {
   out << "vesselsim manoeuvre " << type << ": " << name << "\n";
   for (const auto& t : tests) {
     out << "  " << t.name << ":";
@@ -27,7 +28,7 @@ void PrintManoeuvre(const std::string& type, const std::string& name, const std:
     out << "\n    Nomoto: K " << t.nomoto.K << " rad/s per N m, T " << t.nomoto.T << " s; second order K " << t.nomoto.K2
         << ", T1 " << t.nomoto.T1 << ", T2 " << t.nomoto.T2 << ", T3 " << t.nomoto.T3 << " s\n";
   }
-  out << "  wrote " << folder.Path("manoeuvre.json") << " and the logs\n";
+  out << "  wrote " << folder.FinalPath("manoeuvre.json") << " and the logs\n";
 }
 
 }  // namespace
@@ -56,16 +57,17 @@ int DoManoeuvre(const ManoeuvreArgs& a, std::ostream& out, std::ostream& err) {
   }
   o.approach_s = a.approach;
   o.duration_s = a.duration;
-  ProbeOutputFolder(OutputFolder(a.out_dir, scenario.name + "_" + a.type));  // before the work: a folder that cannot be written costs nothing
+  // Before the work (a folder that cannot be written costs nothing), published whole (staged_folder.hpp).
+  StagedFolder folder(OutputFolder(a.out_dir, scenario.name + "_" + a.type), {"manoeuvre.json"});
   const auto tests = [&] {
     ProgressLine progress(err, "manoeuvre", "tests", true);
     o.progress = [&](std::size_t done, std::size_t total) { progress.Update(static_cast<double>(done), static_cast<double>(total)); };
     return experiments::RunManoeuvre(scenario, a.type, o);
   }();
-  const RunFolder folder(a.out_dir, scenario.name + "_" + a.type);
   const nlohmann::json j = experiments::ManoeuvreJson(tests);
   for (std::size_t i = 0; i < tests.size(); ++i) folder.Write("log_" + std::to_string(i + 1) + ".csv", tests[i].run.log.ToText());
   folder.Write("manoeuvre.json", j.dump(2) + "\n");
+  folder.PublishWithSummary(CommandSummary("manoeuvre " + a.type, a.scenario));
   if (a.json) {
     out << j.dump(2) << "\n";
   } else {

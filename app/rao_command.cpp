@@ -11,6 +11,7 @@
 #include "jobs_option.hpp"
 #include "progress_line.hpp"
 #include "run_folder.hpp"
+#include "staged_folder.hpp"
 #include "vesselsim/experiments/rao_sweep.hpp"
 #include "vesselsim/scenario/scenario.hpp"
 #include "vesselsim/sim/model.hpp"
@@ -35,7 +36,7 @@ std::vector<double> ParsePeriods(const std::string& text) {
   return out;
 }
 
-void PrintRao(const RaoArgs& a, const std::string& name, const std::vector<experiments::RaoRow>& rows, const RunFolder& folder,
+void PrintRao(const RaoArgs& a, const std::string& name, const std::vector<experiments::RaoRow>& rows, const StagedFolder& folder,
               std::ostream& out) {
   out << "vesselsim rao: " << name << ", regular waves of " << a.height << " m\n"
       << "  period_s  heave_rao  roll_deg/m  pitch_deg/m\n";
@@ -44,7 +45,7 @@ void PrintRao(const RaoArgs& a, const std::string& name, const std::vector<exper
         << r.roll_rao_deg_per_m << std::setw(13) << r.pitch_rao_deg_per_m << (r.status == "ok" ? "" : "  " + r.status)
         << "\n";
   }
-  out << "  wrote " << folder.Path("rao.csv") << "\n  wrote " << folder.Path("rao.json") << "\n";
+  out << "  wrote " << folder.FinalPath("rao.csv") << "\n  wrote " << folder.FinalPath("rao.json") << "\n";
 }
 
 }  // namespace
@@ -66,7 +67,10 @@ int DoRao(const RaoArgs& a, std::ostream& out, std::ostream& err) {
   const std::vector<double> periods = ParsePeriods(a.periods);
   if (!(a.height > 0 && a.height <= 5)) throw CommandLineError("--height", "a wave height in (0, 5] m", std::to_string(a.height));
   sim::Compile(scenario);  // bad input is reported before any run
-  ProbeOutputFolder(OutputFolder(a.out_dir, scenario.name + "_rao"));  // before the work: a folder that cannot be written costs nothing
+  // Before the work, so that a folder that cannot be written costs nothing; filled in its staging
+  // folder and published whole with its summary.json (a folder of an earlier version, rao.json and
+  // no summary, is replaced too).
+  StagedFolder folder(OutputFolder(a.out_dir, scenario.name + "_rao"), {"rao.json"});
   experiments::RaoOptions options;
   options.wave_height = a.height;
   options.threads = CheckedJobs(a.jobs);
@@ -75,9 +79,9 @@ int DoRao(const RaoArgs& a, std::ostream& out, std::ostream& err) {
     options.progress = [&](std::size_t done, std::size_t total) { progress.Update(static_cast<double>(done), static_cast<double>(total)); };
     return experiments::RaoSweep(scenario, periods, options);
   }();
-  const RunFolder folder(a.out_dir, scenario.name + "_rao");
   folder.Write("rao.csv", experiments::RaoTable(rows).ToText());
   folder.Write("rao.json", experiments::RaoJson(rows).dump(2) + "\n");
+  folder.PublishWithSummary(CommandSummary("rao", a.scenario));
   if (!a.quiet) PrintRao(a, scenario.name, rows, folder, out);
   return kOk;
 }

@@ -17,7 +17,6 @@
 #include "vesselsim/base/dof.hpp"
 #include "vesselsim/pictures/run_plots.hpp"
 #include "vesselsim/record/run.hpp"
-#include "vesselsim/record/run_manifest.hpp"
 #include "vesselsim/record/stop_request.hpp"
 #include "vesselsim/render/image.hpp"
 #include "vesselsim/scenario/scenario.hpp"
@@ -64,7 +63,7 @@ scenario::Scenario LoadWithOverrides(const RunArgs& a) {
 }
 
 // Every file of the run but log.csv, streamed as the run went, and summary.json, written last
-// (WriteSummary).
+// (StagedFolder::PublishWithSummary).
 void WriteResults(const record::RunResult& r, const StagedFolder& folder) {
   for (const auto& [name, text] : record::RunFiles(r)) {
     if (name != "summary.json" && name != "log.csv") folder.Write(name, text);
@@ -91,15 +90,6 @@ void ReadLogForPictures(record::RunResult& r, const StagedFolder& folder, bool f
   constexpr std::size_t kLogRowsForPictures = 20000;
   const std::size_t for_frames = frames ? static_cast<std::size_t>(4 * fps * r.final_state.t) + 2 : 0;
   r.log = record::ReadCsvThinned(folder.Path("log.csv"), std::max(kLogRowsForPictures, for_frames));
-}
-
-// summary.json, last: it names the run and lists every other file with its size and SHA-256, so a
-// reader can check that the folder is this run's whole set.
-void WriteSummary(const record::RunResult& r, const StagedFolder& folder) {
-  nlohmann::json summary = r.summary;
-  summary["run_id"] = record::NewRunId();
-  summary["files"] = record::FileManifest(folder.staging(), "summary.json");
-  folder.Write("summary.json", summary.dump(2) + "\n");
 }
 
 // The autopilot's heading steps, the mission's waypoints and the water samples have no typed result
@@ -213,8 +203,7 @@ int DoRun(const RunArgs& a, std::ostream& out, std::ostream& err) {
     const FrameTargets to{folder.Path("frames"), folder.Path("run"), folder.FinalPath("frames"), folder.FinalPath("run")};
     pictures = WriteFrames(*model, r.log, to, frame_options, scenario.render.video, a.quiet, out, err) && pictures;
   }
-  WriteSummary(r, folder);
-  folder.Publish();
+  folder.PublishWithSummary(r.summary);  // last: it names the run and lists every other file
   if (r.final_state.status == sim::RunStatus::kInterrupted) {
     err << "vesselsim: run " << r.final_state.reason << ": what it measured is in " << folder.destination() << "\n";
     return InterruptedExitCode(record::StopSignal());

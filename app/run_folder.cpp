@@ -7,7 +7,6 @@
 #include <filesystem>
 
 #include "command_errors.hpp"
-#include "vesselsim/record/atomic_file.hpp"
 
 namespace vesselsim::app {
 
@@ -27,20 +26,6 @@ void ProbeOutputFolder(const std::string& dir) {
   if (::access(existing.c_str(), W_OK | X_OK) != 0) {
     throw OutputFolderError(dir, "a folder this user can write", "'" + existing.string() + "': " + std::strerror(errno));
   }
-}
-
-RunFolder::RunFolder(const std::string& output, const std::string& default_name) : dir_(OutputFolder(output, default_name)) {
-  std::error_code ec;
-  fs::create_directories(dir_, ec);
-  if (ec) throw record::WriteError(dir_, ec.message());
-}
-
-std::string RunFolder::Path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
-
-std::string RunFolder::Write(const std::string& name, const std::string& content) const {
-  const std::string path = Path(name);
-  record::WriteFileAtomically(path, content);
-  return path;
 }
 
 }  // namespace vesselsim::app

@@ -1,6 +1,6 @@
 #pragma once
-// A command's output folder: -o DIR, or runs/<default name>. Every file in it is written whole or not
-// at all (record::WriteFileAtomically), so an interrupted command never leaves a file that looks whole.
+// A command's output folder: -o DIR, or runs/<default name>, and its probe. The folder itself is a
+// StagedFolder (staged_folder.hpp): filled beside it and published whole.
 #include <string>
 
 namespace vesselsim::app {
@@ -12,22 +12,5 @@ std::string OutputFolder(const std::string& output, const std::string& default_n
 // parents that exists, is a folder this user can write (a read-only file system is found too). Throws
 // OutputFolderError (exit 2) naming the folder and the cause. Commands call it before their work.
 void ProbeOutputFolder(const std::string& dir);
-
-// Copyable.
-class RunFolder {
- public:
-  // Creates the folder: `output` (the -o value), or runs/<default_name> when it is empty. Commands
-  // construct it only once their work has succeeded, so bad input writes nothing (and probe it first:
-  // ProbeOutputFolder). Throws record::WriteError when it cannot be created.
-  RunFolder(const std::string& output, const std::string& default_name);
-
-  const std::string& dir() const { return dir_; }
-  std::string Path(const std::string& name) const;  // dir/name
-  // Writes dir/name atomically; returns its path. Throws record::WriteError when it cannot.
-  std::string Write(const std::string& name, const std::string& content) const;
-
- private:
-  std::string dir_;
-};
 
 }  // namespace vesselsim::app

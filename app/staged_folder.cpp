@@ -16,6 +16,7 @@
 #include "run_folder.hpp"
 #include "vesselsim/base/unique_name.hpp"
 #include "vesselsim/record/atomic_file.hpp"
+#include "vesselsim/record/run_manifest.hpp"
 
 namespace vesselsim::app {
 namespace {
@@ -54,7 +55,7 @@ fs::path Normalised(const std::string& destination) {
 
 // What may be replaced by a run: nothing, an empty folder, or a run folder (a run's summary.json, a
 // sweep's sweep_run.json). Anything else is someone's folder, which a run never removes.
-void CheckReplaceable(const fs::path& dest) {
+void CheckReplaceable(const fs::path& dest, const std::vector<std::string>& also_replaceable) {
   std::error_code ec;
   const fs::file_status status = fs::symlink_status(dest, ec);
   if (!fs::exists(status)) return;
@@ -63,6 +64,9 @@ void CheckReplaceable(const fs::path& dest) {
   const auto [end, rest] = std::mismatch(dest.begin(), dest.end(), here.begin(), here.end());
   if (end == dest.end()) Refuse(dest.string(), "a folder other than the current one or one above it", Quoted(here.string(), "the current folder is inside it"));
   if (fs::is_empty(dest, ec) || fs::exists(dest / "summary.json") || fs::exists(dest / "sweep_run.json")) return;
+  for (const std::string& marker : also_replaceable) {
+    if (fs::exists(dest / marker)) return;
+  }
   Refuse(dest.string(), "a new folder, an empty one or a run folder (a new run replaces it whole)",
          "a folder with other files and no summary.json");
 }
@@ -109,7 +113,7 @@ int Lock(const fs::path& parent, const std::string& name, const std::string& des
 
 }  // namespace
 
-StagedFolder::StagedFolder(const std::string& destination) : destination_(fs::path(destination).lexically_normal().string()) {
+StagedFolder::StagedFolder(const std::string& destination, const std::vector<std::string>& also_replaceable) : destination_(fs::path(destination).lexically_normal().string()) {
   if (destination_.size() > 1 && destination_.back() == '/') destination_.pop_back();
   ProbeOutputFolder(destination);
   const fs::path dest = Normalised(destination);
@@ -120,7 +124,7 @@ StagedFolder::StagedFolder(const std::string& destination) : destination_(fs::pa
   if (ec) Refuse(destination, "a folder that can be created", Quoted(parent.string(), ec.message()));
   lock_fd_ = Lock(parent, name, destination);
   try {
-    CheckReplaceable(dest);
+    CheckReplaceable(dest, also_replaceable);
     RemoveStaleStaging(parent, name);
     const fs::path staging = parent / Hidden(name, ".staging" + base::UniqueSuffix());
     if (!fs::create_directory(staging, ec)) Refuse(destination, "a folder this user can write", Quoted(staging.string(), ec.message()));
@@ -142,6 +146,17 @@ std::string StagedFolder::Path(const std::string& name) const { return (fs::path
 std::string StagedFolder::FinalPath(const std::string& name) const { return (fs::path(destination_) / name).string(); }
 
 void StagedFolder::Write(const std::string& name, const std::string& content) const { record::WriteFileChecked(Path(name), content); }
+
+nlohmann::json CommandSummary(const std::string& command, const std::string& scenario_path) {
+  return {{"command", command}, {"scenario_path", fs::absolute(scenario_path).string()}};
+}
+
+void StagedFolder::PublishWithSummary(nlohmann::json summary) {
+  summary["run_id"] = record::NewRunId();
+  summary["files"] = record::FileManifest(staging_, "summary.json");
+  Write("summary.json", summary.dump(2) + "\n");
+  Publish();
+}
 
 void StagedFolder::Publish() {
   const fs::path dest = Normalised(destination_);

@@ -108,8 +108,9 @@ vesselsim_test_suite(vesselsim_cli_tests cli
   app/sweep_command_test.cpp
   app/firmware_command_test.cpp
   app/run_command_test.cpp
-  app/bad_input_corpus_test.cpp)
-target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim nlohmann_json::nlohmann_json)
+  app/bad_input_corpus_test.cpp
+  app/staged_folder_test.cpp)
+target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim vesselsim_record nlohmann_json::nlohmann_json)
 target_compile_definitions(vesselsim_cli_tests PRIVATE VESSELSIM_BINARY="$<TARGET_FILE:vesselsim>")
 add_dependencies(vesselsim_cli_tests vesselsim)
 
