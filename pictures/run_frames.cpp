@@ -5,11 +5,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "vesselsim/pictures/vessel_visual.hpp"
 #include "vesselsim/controllers/angles.hpp"
 #include "vesselsim/render/frame_writer.hpp"
+#include "vesselsim/render/chart_overlay.hpp"
 #include "vesselsim/render/image.hpp"
 #include "vesselsim/render/renderer.hpp"
 #include "vesselsim/base/units.hpp"
@@ -75,6 +77,15 @@ int RenderFrames(const sim::Model& m, const record::CsvTable& log, const std::st
   render::FrameWriter writer;
   int n = 0;
   std::size_t row = 0;
+  // The top camera is a chart: the track so far (every logged row up to the frame's time, then the
+  // frame's own position) and the mission's waypoints.
+  std::optional<render::ChartOverlay> chart;
+  if (o.camera == "top") {
+    chart.emplace();
+    for (const sim::MissionPoint& w : m.mission) chart->waypoints_N.push_back(w.p_N);
+  }
+  std::size_t tracked = 0;
+  const std::size_t x_col = static_cast<std::size_t>(log.Find("x_m")), y_col = static_cast<std::size_t>(log.Find("y_m"));
   for (double t = t0; t <= t1 + 1e-9; t = t0 + (n + 0.0) / o.fps) {
     const LogPose p = PoseAt(log, t, row);
     render::Frame f;
@@ -82,6 +93,14 @@ int RenderFrames(const sim::Model& m, const record::CsvTable& log, const std::st
     f.pose = p.pose;
     f.waves = m.waves.get();
     f.t = t;
+    if (chart) {
+      if (!chart->track_N.empty()) chart->track_N.pop_back();  // the last frame's interpolated point
+      for (; tracked <= row && tracked < log.rows.size(); ++tracked) {
+        chart->track_N.emplace_back(log.rows[tracked][x_col], log.rows[tracked][y_col]);
+      }
+      chart->track_N.emplace_back(p.pose.p_NB_N.x(), p.pose.p_NB_N.y());
+      f.chart = chart;
+    }
     if (o.overlay) {
       double heading = controllers::CompassDegrees(p.yaw);
       if (heading >= 359.95) heading = 0;  // shown to 0.1 deg: 359.96 reads 000.0, not 360.0

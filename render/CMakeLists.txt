@@ -8,6 +8,7 @@ add_library(vesselsim_render
   png_file.cpp
   camera.cpp
   text_overlay.cpp
+  chart_overlay.cpp
   renderer.cpp
   plot.cpp
   frame_writer.cpp)

@@ -307,6 +307,7 @@ struct Renderer::Impl {
         dst[3 * x + 2] = src[4 * x + 2];
       }
     }
+    if (f.chart) DrawChart(img, f.camera, *f.chart);
     if (!f.overlay.empty()) DrawTextPanel(img, f.overlay, std::max(12, height / 40));
     return img;
   }

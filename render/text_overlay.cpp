@@ -30,13 +30,39 @@ Font& TheFont() {
 }
 std::mutex font_mutex;
 
-void Blend(Image& img, int x, int y, const unsigned char rgb[3], double alpha) {
-  if (x < 0 || y < 0 || x >= img.width || y >= img.height) return;
-  std::uint8_t* p = img.At(x, y);
-  for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(p[c] * (1 - alpha) + rgb[c] * alpha + 0.5);
+// The line drawn (or only measured, `image` null) with the font's size already set; the lock held.
+int PenLine(Font& font, Image* image, int x, int baseline, const std::string& text, const unsigned char rgb[3]) {
+  int pen_x = x;
+  for (char ch : text) {
+    if (FT_Load_Char(font.face, static_cast<unsigned char>(ch), image ? FT_LOAD_RENDER : FT_LOAD_DEFAULT) != 0) continue;
+    const FT_GlyphSlot g = font.face->glyph;
+    for (unsigned int row = 0; image && row < g->bitmap.rows; ++row) {
+      for (unsigned int col = 0; col < g->bitmap.width; ++col) {
+        const double a = g->bitmap.buffer[row * static_cast<unsigned int>(g->bitmap.pitch) + col] / 255.0;
+        if (a > 0) Blend(*image, pen_x + g->bitmap_left + static_cast<int>(col), baseline - g->bitmap_top + static_cast<int>(row), rgb, a);
+      }
+    }
+    pen_x += static_cast<int>(g->advance.x >> 6);
+  }
+  return pen_x - x;
 }
 
 }  // namespace
+
+int DrawText(Image& image, int x, int baseline, const std::string& text, int pixel_height, const std::array<std::uint8_t, 3>& rgb) {
+  std::lock_guard<std::mutex> lock(font_mutex);
+  Font& font = TheFont();
+  FT_Set_Pixel_Sizes(font.face, 0, static_cast<FT_UInt>(pixel_height));
+  return PenLine(font, &image, x, baseline, text, rgb.data());
+}
+
+int TextWidth(const std::string& text, int pixel_height) {
+  std::lock_guard<std::mutex> lock(font_mutex);
+  Font& font = TheFont();
+  FT_Set_Pixel_Sizes(font.face, 0, static_cast<FT_UInt>(pixel_height));
+  const unsigned char none[3] = {0, 0, 0};
+  return PenLine(font, nullptr, 0, 0, text, none);
+}
 
 void DrawTextPanel(Image& image, const std::vector<std::string>& lines, int pixel_height) {
   if (lines.empty()) return;
@@ -54,19 +80,7 @@ void DrawTextPanel(Image& image, const std::vector<std::string>& lines, int pixe
     for (int x = 0; x < panel_w; ++x) Blend(image, x, y, dark, 0.55);
   }
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    int pen_x = pad;
-    const int baseline = pad + static_cast<int>(i) * line_height + pixel_height;
-    for (char ch : lines[i]) {
-      if (FT_Load_Char(font.face, static_cast<unsigned char>(ch), FT_LOAD_RENDER) != 0) continue;
-      const FT_GlyphSlot g = font.face->glyph;
-      for (unsigned int row = 0; row < g->bitmap.rows; ++row) {
-        for (unsigned int col = 0; col < g->bitmap.width; ++col) {
-          const double a = g->bitmap.buffer[row * static_cast<unsigned int>(g->bitmap.pitch) + col] / 255.0;
-          if (a > 0) Blend(image, pen_x + g->bitmap_left + static_cast<int>(col), baseline - g->bitmap_top + static_cast<int>(row), white, a);
-        }
-      }
-      pen_x += static_cast<int>(g->advance.x >> 6);
-    }
+    PenLine(font, &image, pad, pad + static_cast<int>(i) * line_height + pixel_height, lines[i], white);
   }
 }
 

@@ -116,7 +116,8 @@ add_dependencies(vesselsim_cli_tests vesselsim)
 
 vesselsim_test_suite(vesselsim_render_tests render
   render/renderer_test.cpp
-  render/plot_test.cpp)
+  render/plot_test.cpp
+  render/chart_overlay_test.cpp)
 target_link_libraries(vesselsim_render_tests PRIVATE vesselsim_pictures)
 
 # A sweep through a real one-machine Slurm cluster (tools/slurm_local.sh); skipped (exit 77) where

@@ -18,6 +18,14 @@ struct Image {
   }
 };
 
+// Mixes `rgb` into pixel (x, y) with weight alpha in [0, 1]; a pixel outside the image is skipped, so
+// that what is drawn over a frame may run off its edges.
+inline void Blend(Image& img, int x, int y, const unsigned char rgb[3], double alpha) {
+  if (x < 0 || y < 0 || x >= img.width || y >= img.height) return;
+  std::uint8_t* p = img.At(x, y);
+  for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(p[c] * (1 - alpha) + rgb[c] * alpha + 0.5);
+}
+
 class RenderError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -4,6 +4,7 @@
 // displaced by the same WaveField the physics used, drawn translucent after the boat so the waterline
 // cuts the struts where the physics puts the surface, distance fog into a sky colour, 4x multisampling.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "vesselsim/hydro/triangle_mesh.hpp"
 #include "vesselsim/hydro/wave_field.hpp"
 #include "vesselsim/render/camera.hpp"
+#include "vesselsim/render/chart_overlay.hpp"
 #include "vesselsim/render/image.hpp"
 
 namespace vesselsim::render {
@@ -34,6 +36,7 @@ struct Frame {
   const hydro::WaveField* waves = nullptr; // calm water if null
   double t = 0;                            // [s] for the wave field
   std::vector<std::string> overlay;        // text lines drawn top left
+  std::optional<ChartOverlay> chart;       // track, waypoints, scale and north, under the text
 };
 
 // Not copyable (owns the GL context). One renderer per thread.
