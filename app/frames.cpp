@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "command_errors.hpp"
+#include "progress_line.hpp"
 #include "vesselsim/render/camera.hpp"
 #include "vesselsim/render/image.hpp"
 
@@ -48,7 +49,12 @@ pictures::FrameOptions CheckedFrameOptions(const scenario::RenderSpec& spec, con
 bool WriteFrames(const sim::Model& model, const record::CsvTable& log, const FrameTargets& to, const pictures::FrameOptions& o,
                  bool video, bool quiet, std::ostream& out, std::ostream& err) {
   try {
-    const int n = pictures::RenderFrames(model, log, to.frames_dir, o);
+    const int n = [&] {
+      ProgressLine progress(err, "render", "frames", !quiet);  // cleared before the lines below
+      pictures::FrameOptions with_progress = o;
+      if (progress.shown()) with_progress.progress = [&](int done, int total) { progress.Update(done, total); };
+      return pictures::RenderFrames(model, log, to.frames_dir, with_progress);
+    }();
     if (!quiet) out << "  wrote " << n << " frames (" << o.camera << ", " << o.width << "x" << o.height << ") to " << to.shown_frames_dir << "\n";
   } catch (const render::RenderError& e) {
     err << "vesselsim: no frames: " << e.what() << " (the run's log and summary are written)\n";

@@ -42,6 +42,7 @@ void AddRenderCommand(CLI::App& app, Command& selected) {
   cmd->add_option("dir", a->dir, "run folder (with summary.json and log.csv)")->required();
   AddFrameFlags(*cmd, a->frame);
   cmd->add_option("-o,--output", a->out_dir, "frames folder (default DIR/frames_<camera>)");
+  cmd->add_flag("-q,--quiet", a->quiet, "print nothing on success (no progress line)");
   SelectWhenParsed(*cmd, selected, [a](std::ostream& out, std::ostream& err) { return DoRender(*a, out, err); });
 }
 
@@ -57,7 +58,7 @@ int DoRender(const RenderArgs& a, std::ostream& out, std::ostream& err) {
   to.video_stem = (dir / ("run_" + o.camera)).string();
   to.shown_frames_dir = to.frames_dir;
   to.shown_video_stem = to.video_stem;
-  return WriteFrames(*model, log, to, o, scenario.render.video, false, out, err) ? kOk : kPicturesFailed;
+  return WriteFrames(*model, log, to, o, scenario.render.video, a.quiet, out, err) ? kOk : kPicturesFailed;
 }
 
 }  // namespace vesselsim::app

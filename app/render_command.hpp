@@ -12,6 +12,7 @@ namespace vesselsim::app {
 struct RenderArgs {
   std::string dir, out_dir;  // the run folder; the frames folder (default DIR/frames_<camera>)
   FrameFlags frame;
+  bool quiet = false;
 };
 
 void AddRenderCommand(CLI::App& app, Command& selected);

@@ -75,6 +75,7 @@ int RenderFrames(const sim::Model& m, const record::CsvTable& log, const std::st
   const int it = log.Find("t_s");
   const double t0 = log.rows.front()[static_cast<std::size_t>(it)], t1 = log.rows.back()[static_cast<std::size_t>(it)];
   render::FrameWriter writer;
+  const int total = static_cast<int>(std::floor((t1 - t0) * o.fps + 1e-9)) + 1;  // the loop's count
   int n = 0;
   std::size_t row = 0;
   // The top camera is a chart: the track so far (every logged row up to the frame's time, then the
@@ -112,6 +113,7 @@ int RenderFrames(const sim::Model& m, const record::CsvTable& log, const std::st
     std::snprintf(name, sizeof name, "%06d.png", n);
     writer.Write((fs::path(dir) / name).string(), renderer.Render(f));
     ++n;
+    if (o.progress) o.progress(n, total);
   }
   writer.Finish();
   return n;

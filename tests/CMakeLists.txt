@@ -109,8 +109,9 @@ vesselsim_test_suite(vesselsim_cli_tests cli
   app/firmware_command_test.cpp
   app/run_command_test.cpp
   app/bad_input_corpus_test.cpp
-  app/staged_folder_test.cpp)
-target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim vesselsim_record nlohmann_json::nlohmann_json)
+  app/staged_folder_test.cpp
+  app/render_command_test.cpp)
+target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim vesselsim_record vesselsim_render nlohmann_json::nlohmann_json)
 target_compile_definitions(vesselsim_cli_tests PRIVATE VESSELSIM_BINARY="$<TARGET_FILE:vesselsim>")
 add_dependencies(vesselsim_cli_tests vesselsim)
 

@@ -329,19 +329,17 @@ TEST(RunCommand, AMissionRunStopsWhenTheMissionIsDone) {
 TEST(RunCommand, TheProgressLineIsDrawnOnATerminalOnly) {
   const fs::path dir = TempDir("progress");
   const std::string scenario = testing::SourcePath("scenarios/swath_roll_decay.yaml");
-  const auto on_terminal = [&](const std::string& flags) {
-    const fs::path typescript = dir / "typescript.txt";
-    const std::string command = "script -qec \"'" VESSELSIM_BINARY "' run '" + scenario + "' -o '" + (dir / "out").string() +
-                                "' --duration 5 --no-plots " + flags + "\" /dev/null > '" + typescript.string() + "' 2>&1";
-    EXPECT_EQ(std::system(command.c_str()), 0) << command;
-    return testing::ReadText(typescript.string());
+  const auto on_terminal = [&](const std::vector<std::string>& flags) {
+    std::vector<std::string> args = {"run", scenario, "-o", (dir / "out").string(), "--duration", "5", "--no-plots"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    return testing::RunOnTerminal(args, dir / "typescript.txt");
   };
-  const std::string shown = on_terminal("");
+  const std::string shown = on_terminal({});
   EXPECT_NE(shown.find("\r  run: t "), std::string::npos) << shown;
   EXPECT_NE(shown.find("of 5.0 s ("), std::string::npos) << shown;
   EXPECT_NE(shown.find("x real time"), std::string::npos) << shown;
   EXPECT_NE(shown.find("ETA "), std::string::npos) << shown;
-  EXPECT_EQ(on_terminal("-q").find("run: t "), std::string::npos);
+  EXPECT_EQ(on_terminal({"-q"}).find("run: t "), std::string::npos);
   const CliResult to_a_file = RunBinary({"run", scenario, "-o", (dir / "out").string(), "--duration", "5", "--no-plots"});
   ASSERT_EQ(to_a_file.code, 0) << to_a_file.err;
   EXPECT_EQ(to_a_file.err.find('\r'), std::string::npos) << to_a_file.err;

@@ -27,14 +27,26 @@ inline std::filesystem::path FreshTempDir(const std::string& name) {
   return dir;
 }
 
+// `text` as one word for sh, in single quotes.
+inline std::string ShellQuoted(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// The binary and its arguments as one shell command line, each quoted.
+inline std::string ShellCommand(const std::vector<std::string>& args) {
+  std::string command = ShellQuoted(VESSELSIM_BINARY);
+  for (const std::string& a : args) {
+    command += ' ';
+    command += ShellQuoted(a);
+  }
+  return command;
+}
+
 inline CliResult RunBinary(const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
-  std::string command = "'" VESSELSIM_BINARY "'";
-  for (const std::string& a : args) {
-    std::string quoted;
-    for (char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    command += " '" + quoted + "'";
-  }
+  const std::string command = ShellCommand(args);
   static int calls = 0;
   const fs::path base = fs::path(::testing::TempDir()) / ("vesselsim_cli_io_" + std::to_string(::getpid()) + "_" +
                                                            std::to_string(calls++));
@@ -45,6 +57,18 @@ inline CliResult RunBinary(const std::vector<std::string>& args) {
   fs::remove(out);
   fs::remove(err);
   return r;
+}
+
+// The binary on a terminal, as script(1) gives it one: everything the terminal showed (stdout and
+// stderr together), kept in `typescript`. Fails the test where the command exits non-zero.
+inline std::string RunOnTerminal(const std::vector<std::string>& args, const std::filesystem::path& typescript) {
+  std::string command = "script -qec ";  // appended: GCC 12 warns falsely (-Wrestrict) on "text" + std::string
+  command += ShellQuoted(ShellCommand(args));
+  command += " /dev/null > ";
+  command += ShellQuoted(typescript.string());
+  command += " 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return ReadText(typescript.string());
 }
 
 }  // namespace vesselsim::testing

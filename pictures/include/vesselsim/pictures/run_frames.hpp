@@ -1,6 +1,7 @@
 #pragma once
 // Frames of a finished run, rendered from its log (so `vesselsim render DIR` needs no physics), and
 // the video ffmpeg makes of them where it is installed.
+#include <functional>
 #include <ostream>
 #include <string>
 
@@ -15,6 +16,7 @@ struct FrameOptions {
   int width = 1280, height = 720;
   double fps = 10;
   bool overlay = true;
+  std::function<void(int done, int total)> progress;  // after each frame, if set
 };
 
 // Renders frames at `fps` over the log's time span into dir/000000.png, ... and returns how many.
