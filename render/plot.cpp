@@ -62,9 +62,9 @@ PageText MeasurePageText() {
 }
 
 // Panel `index` of `count`, top to bottom: the title needs three text lines above its box, the tick
-// labels and the x label 4.2 below it.
+// labels and the x label 4.6 below it (its descenders clear the image's edge).
 std::array<double, 2> PanelBand(const PageText& text, int index, int count) {
-  const double above = 3.0 * text.line, below = 4.2 * text.line;
+  const double above = 3.0 * text.line, below = 4.6 * text.line;
   const double h = (1.0 - count * (above + below)) / count;
   const double top = 1.0 - above - index * (h + above + below);
   return {top - h, top};
