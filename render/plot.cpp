@@ -192,10 +192,10 @@ std::vector<LineLook> LineLooks(const Panel& p, const std::vector<Pieces>& piece
   std::vector<int> base(p.series.size(), -1);  // the earlier line each one coincides with
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     if (p.series[k].style == Series::Style::kDashed) looks[k].style = 2;
-    if (p.series[k].style == Series::Style::kPoints || p.series[k].label.empty()) continue;
+    if (p.series[k].style == Series::Style::kPoints) continue;
     for (std::size_t j = 0; j < k; ++j) {
-      if (base[j] >= 0 || p.series[j].style == Series::Style::kPoints || p.series[j].label.empty()) continue;
-      if (CoincidentShare(pieces[j], pieces[k], 0.01 * (b.y1 - b.y0)) < 0.8) continue;
+      if (base[j] >= 0 || p.series[j].style == Series::Style::kPoints) continue;
+      if (CoincidentShare(pieces[j], pieces[k], 0.01 * (b.y1 - b.y0)) < 0.98) continue;  // curves that only decay to one baseline are not one
       base[k] = static_cast<int>(j);
       break;
     }
