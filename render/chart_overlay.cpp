@@ -15,6 +15,8 @@ constexpr unsigned char kTrack[3] = {255, 140, 20};    // orange: reads over blu
 constexpr unsigned char kWaypoint[3] = {220, 30, 40};  // red
 constexpr unsigned char kInk[3] = {15, 15, 15};
 constexpr unsigned char kPaper[3] = {255, 255, 255};
+// The top right corner the north arrow and its N take, in text lines from the image's right and top.
+constexpr double kNorthCorner[2] = {4.0, 7.5};
 
 std::optional<Eigen::Vector2d> OnWater(const Camera& c, const Image& img, const Eigen::Vector2d& p_N) {
   return ProjectToPixel(c, img.width, img.height, Eigen::Vector3d(p_N.x(), p_N.y(), 0));
@@ -97,8 +99,13 @@ ScaleBar DrawChart(Image& image, const Camera& camera, const ChartOverlay& chart
       continue;
     }
     // Out of the picture (a boat-sized view of a mission tens of metres across): an arrowhead at the
-    // edge, the way to it, with its number and distance, so that the next waypoint is never lost.
-    const Eigen::Vector2d way = d.normalized(), side(-way.y(), way.x()), tip = centre + reach * d;
+    // edge, the way to it, with its number and distance, so that the next waypoint is never lost;
+    // kept below the north arrow's corner, which it would cross for a waypoint to the north-east.
+    const Eigen::Vector2d way = d.normalized(), side(-way.y(), way.x());
+    Eigen::Vector2d tip = centre + reach * d;
+    if (tip.x() > image.width - kNorthCorner[0] * line && tip.y() < kNorthCorner[1] * line && d.y() < 0) {
+      tip = centre + (centre.y() - kNorthCorner[1] * line) / std::abs(d.y()) * d;
+    }
     // A long head on a shaft: an equilateral head alone reads as pointing any of three ways.
     DrawLine(image, tip - 2.2 * line * way, tip - 0.5 * line * way, kWaypoint, 3.0);
     for (double w = 0; w <= 0.35 * line; w += 0.5) {

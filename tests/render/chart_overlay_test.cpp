@@ -85,5 +85,26 @@ TEST(ChartOverlay, TrackWaypointsAndNorthAreWhereTheyProject) {
   EXPECT_FALSE(IsColour(img, base + Eigen::Vector2d(0, 1.0 * 12), {255, 255, 255}));
 }
 
+TEST(ChartOverlay, AWaypointOutOfThePictureIsAnArrowAtTheEdgeClearOfNorth) {
+  const Camera c = TopCamera(1.5);
+  // Far to the north-east: its arrow would sit on the north arrow in the top right corner.
+  Image alone = Water(), with_waypoint = Water();
+  DrawChart(alone, c, {});
+  ChartOverlay chart;
+  chart.waypoints_N = {{12 + 300, -7 + 600}};
+  DrawChart(with_waypoint, c, chart);
+  int red = 0, changed_in_corner = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      red += IsColour(with_waypoint, Eigen::Vector2d(x, y), {220, 30, 40});
+      // The north arrow's corner (4 text lines from the right, 7.5 from the top) is as it was.
+      const std::uint8_t *a = alone.At(x, y), *b = with_waypoint.At(x, y);
+      if (x >= kW - 4 * 12 && y < 7.5 * 12) changed_in_corner += a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+    }
+  }
+  EXPECT_GT(red, 40);  // the arrow is drawn
+  EXPECT_EQ(changed_in_corner, 0);
+}
+
 }  // namespace
 }  // namespace vesselsim::render
