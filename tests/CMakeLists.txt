@@ -109,13 +109,17 @@ vesselsim_test_suite(vesselsim_cli_tests cli
   app/sweep_command_test.cpp
   app/firmware_command_test.cpp
   app/run_command_test.cpp
-  app/bad_input_corpus_test.cpp)
-target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim nlohmann_json::nlohmann_json)
+  app/bad_input_corpus_test.cpp
+  app/staged_folder_test.cpp
+  app/render_command_test.cpp)
+target_link_libraries(vesselsim_cli_tests PRIVATE vesselsim_sim vesselsim_record vesselsim_render nlohmann_json::nlohmann_json)
 target_compile_definitions(vesselsim_cli_tests PRIVATE VESSELSIM_BINARY="$<TARGET_FILE:vesselsim>")
 add_dependencies(vesselsim_cli_tests vesselsim)
 
 vesselsim_test_suite(vesselsim_render_tests render
-  render/renderer_test.cpp)
+  render/renderer_test.cpp
+  render/plot_test.cpp
+  render/chart_overlay_test.cpp)
 target_link_libraries(vesselsim_render_tests PRIVATE vesselsim_pictures)
 
 # A sweep through a real one-machine Slurm cluster (tools/slurm_local.sh); skipped (exit 77) where
