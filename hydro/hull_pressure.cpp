@@ -71,12 +71,15 @@ std::vector<int> Partition(const std::vector<Vec3>& points, int count, std::vect
 
 }  // namespace
 
-HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations)
-    : vertices_B_(mesh_B.vertices), per_vertex_(stations == kPerVertex) {
+HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations, double deep_group_depth)
+    : vertices_B_(mesh_B.vertices),
+      per_vertex_(stations == kPerVertex),
+      per_cluster_(stations == kPerCluster),
+      deep_group_depth_(deep_group_depth) {
   SortTriangles(mesh_B);
   BuildClusters();
   BuildGroups();
-  PlaceStations(per_vertex_ ? kDefaultStations : std::max(1, stations));
+  PlaceStations(per_vertex_ || per_cluster_ ? kDefaultStations : std::max(1, stations));
   MeasureRadii();
 }
 
@@ -180,6 +183,9 @@ void HullPressureIntegrator::MeasureRadii() {
     area += a;
     group_radius_ += a * grp.half.norm();
     for (std::size_t c = grp.begin; c < grp.end; ++c) {
+      double ac = 0;
+      for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) ac += triangles_[i].S.norm();
+      cluster_radius_ += ac * clusters_[c].half.norm();
       for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) {
         const Triangle& t = triangles_[i];
         const double edges = (t.r[1] - t.r[0]).norm() + (t.r[2] - t.r[1]).norm() + (t.r[0] - t.r[2]).norm();
@@ -191,6 +197,7 @@ void HullPressureIntegrator::MeasureRadii() {
   if (area > 0) {
     group_radius_ /= area;
     station_radius_ /= area;
+    cluster_radius_ /= area;
     edge_length_ /= area;
   }
 }
@@ -364,7 +371,11 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
       ++stats.dry_groups;
       continue;
     }
-    IntegrateGroup<false>(g, fields_at, sum, unused, stats);
+    if (per_cluster_) {
+      IntegrateGroupPerCluster(g, pose, waves, t, reach, sum, stats);
+    } else {
+      IntegrateGroup<false>(g, fields_at, sum, unused, stats);
+    }
   }
 }
 
@@ -372,7 +383,10 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
                                               std::vector<WaveExpansion>& expansion, PressureStats& stats) const {
   expansion.resize(stations_.size());
   int wet_stations = 0;
-  for (std::size_t s = 0; s < stations_.size(); ++s) {
+  // The fallbacks expand nothing here: their damping has seen still water since the per-cluster mode
+  // was written, and the Cummins RAO check (tests/experiments/rao_sweep_test.cpp), whose frequency
+  // domain damps absolute velocity, is pinned to that (a finding left open: issue 13's note).
+  for (std::size_t s = 0; s < (per_vertex_ || per_cluster_ ? 0 : stations_.size()); ++s) {
     const Vec3 at = pose.R_NB * stations_[s] + pose.p_NB_N;
     // A station farther above the mean level than any wave can reach serves only dry groups.
     if (at.z() + reach + station_radius_ < 0) continue;
@@ -442,6 +456,41 @@ void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveFiel
       AddTriangle<false>(tri, d, h, sum);
     }
     stats.clipped_triangles += clusters_[ci].end - clusters_[ci].begin;
+  }
+}
+
+void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Pose& pose, const WaveField& waves,
+                                                      double t, double reach, Wrench& sum,
+                                                      PressureStats& stats) const {
+  // The exact field and its gradient at a box's centre, for seas whose shortest waves are short for the
+  // hull's groups.
+  const auto exact_at = [&](const Vec3& centre_B) {
+    return Linearise(waves.Expand(pose.R_NB * centre_B + pose.p_NB_N, t), centre_B, pose);
+  };
+  WetSums unused;
+  {
+    // A group wholly below the depth where the short waves have died away takes one expansion.
+    ++stats.wave_expansions;
+    // The pair is captured whole: clang before 16 cannot capture structured bindings in a lambda.
+    const auto at = exact_at(g.centre);
+    const auto& depth = at.first;
+    if (depth.At(g.centre) - depth.gradient.cwiseAbs().dot(g.half) >= deep_group_depth_) {
+      IntegrateGroup<false>(g, [&](const Vec3&, int) { return at; }, sum, unused, stats);
+      return;
+    }
+  }
+  for (std::size_t ci = g.begin; ci < g.end; ++ci) {
+    const Cluster& c = clusters_[ci];
+    if ((pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0) {
+      ++stats.dry_clusters;
+      continue;
+    }
+    ++stats.wave_expansions;
+    const auto at = exact_at(c.centre);
+    Cluster single = c;  // a group of one cluster: the same classification and integration
+    single.begin = ci;
+    single.end = ci + 1;
+    IntegrateGroup<false>(single, [&](const Vec3&, int) { return at; }, sum, unused, stats);
   }
 }
 

@@ -445,7 +445,7 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& 
                        {"estimated_rms_error_m", m.wave_model_error_m},
                        {"estimated_error", m.wave_model_error_m},
                        {"tolerance_m", m.wave_model_tolerance_m}};
-    if (m.wave_method == "vertices") j["wave_model"]["points"] = m.wave_points;
+    if (m.wave_method != "stations") j["wave_model"]["points"] = m.wave_points;
   }
   if (!r.decay_error.empty()) j["decay_error"] = r.decay_error;
   if (m.autopilot) j["autopilot"] = AutopilotJson(m, log.analysed());

@@ -172,17 +172,49 @@ void ChooseWaveStations(Model& m) {
   }
   m.wave_method = "stations";
   if (error > m.wave_model_tolerance_m) {
-    // Short waves for the groups: sum the components at every vertex a crest can reach, exactly what the
-    // reference evaluation does; what is left is the mesh's linear interpolation between vertices.
-    chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
-    error = hydro::RmsWaveModelError(sea->components(), 0.0, chosen->EdgeLength() / 2);
-    m.wave_method = "vertices";
-    m.warnings.push_back("the sea's short waves need the wave field at every hull vertex a crest can reach (of " +
-                         std::to_string(chosen->VertexCount()) + "): slower");
+    // Short waves for the groups. On a mesh whose edges are short for the waves, sum the components at
+    // every vertex a crest can reach: exactly what the reference evaluation does, leaving only the
+    // mesh's linear interpolation between vertices. Its estimate must sit well inside the tolerance:
+    // on facets long for the waves the vertices' interpolation integrates worse than the clusters'
+    // centred expansions (the box of tests/experiments/rao_sweep_test.cpp, 0.5 m facets, 15 % off in
+    // pitch with vertices at an estimate of 0.85 tolerance, within 4 % with clusters).
+    auto per_vertex = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
+    const double vertex_error = hydro::RmsWaveModelError(sea->components(), 0.0, per_vertex->EdgeLength() / 2);
+    if (vertex_error <= 0.25 * m.wave_model_tolerance_m) {
+      chosen = per_vertex;
+      error = vertex_error;
+      m.wave_method = "vertices";
+      m.warnings.push_back("the sea's short waves need the wave field at every hull vertex a crest can reach (of " +
+                           std::to_string(chosen->VertexCount()) + "): slower");
+    } else {
+      // A coarse mesh: the field expanded about every cluster's centre (exact to first order there),
+      // the better of the two where facets are long for the waves.
+      // Below some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one
+      // expansion: the shallowest depth where the group linearisation's RMS error is within tolerance.
+      const hydro::HullPressureIntegrator probe(m.hull_B, hydro::HullPressureIntegrator::kPerCluster);
+      const auto deep_error = [&](double depth) {
+        double sum = 0;
+        for (const auto& c : sea->components()) {
+          const double kr = c.k * probe.GroupRadius();
+          const double e = c.amplitude * std::exp(-c.k * depth) * std::min(2.0, kr * kr / 2);
+          sum += 0.5 * e * e;
+        }
+        return std::sqrt(sum);
+      };
+      double deep = 0;
+      while (deep < 100 && deep_error(deep) > m.wave_model_tolerance_m) deep += 0.01;
+      chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerCluster, deep);
+      error = std::max(hydro::RmsWaveModelError(sea->components(), 0.0, chosen->ClusterRadius()), deep_error(deep));
+      m.wave_method = "clusters";
+      m.warnings.push_back("the sea's short waves need the wave field at every hull cluster (" +
+                           std::to_string(chosen->ClusterCount()) + " points a step): slower");
+    }
   }
   m.pressure = chosen;
-  m.wave_stations = chosen->PerVertex() ? 0 : static_cast<int>(chosen->StationCount());
-  m.wave_points = chosen->PerVertex() ? static_cast<int>(chosen->VertexCount()) : 0;
+  m.wave_stations = m.wave_method == "stations" ? static_cast<int>(chosen->StationCount()) : 0;
+  m.wave_points = m.wave_method == "vertices"   ? static_cast<int>(chosen->VertexCount())
+                  : m.wave_method == "clusters" ? static_cast<int>(chosen->ClusterCount())
+                                                : 0;
   m.wave_model_error_m = error;
   if (error > m.wave_model_tolerance_m) {
     double k_max = 0;

@@ -98,6 +98,29 @@ TEST(ModelCompiler, ARunShorterThanTheWaveRampIsWarnedOf) {
   for (const auto& w : long_run->warnings) EXPECT_EQ(w.find("has not built up"), std::string::npos) << w;
 }
 
+TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
+  // The default SWATH (5 cm edges) in JONSWAP Hs 0.1 m: Tp 3 s holds on 4 stations; Tp 2 s is short for
+  // the stations but fine for the mesh (summed at the vertices, within a quarter of the tolerance);
+  // Tp 1 s is short even for the edges and falls to one expansion per cluster (README, bench/chop_bench).
+  const auto in_sea = [](double tp) {
+    const auto set = [](const std::string& key, const std::string& value) {
+      return scenario::Override{key, value, {"test", 0, 0, key}};
+    };
+    return Compile(scenario::LoadScenario(VESSELSIM_SOURCE_DIR "/scenarios/swath_jonswap.yaml",
+                                          {set("environment.waves.hs_m", "0.1"),
+                                           set("environment.waves.tp_s", std::to_string(tp))}));
+  };
+  const auto swell = in_sea(3.0), chop = in_sea(2.0), short_chop = in_sea(1.0);
+  EXPECT_EQ(swell->wave_method, "stations");
+  EXPECT_EQ(swell->wave_stations, 4);
+  EXPECT_LE(swell->wave_model_error_m, swell->wave_model_tolerance_m);
+  EXPECT_EQ(chop->wave_method, "vertices");
+  EXPECT_EQ(static_cast<std::size_t>(chop->wave_points), chop->pressure->VertexCount());
+  EXPECT_LE(chop->wave_model_error_m, 0.25 * chop->wave_model_tolerance_m);
+  EXPECT_EQ(short_chop->wave_method, "clusters");
+  EXPECT_EQ(static_cast<std::size_t>(short_chop->wave_points), short_chop->pressure->ClusterCount());
+}
+
 TEST(ModelCompiler, MeshFileHullMatchesTheParametricBox) {
   const auto mesh = CompileText(MeshBoxScenario(testing::SourcePath("assets/meshes/reference_box.obj")));
   const auto box = CompileText(testing::BoxScenario("{heave_m: 0.01}"));

@@ -24,10 +24,12 @@
 //   makes irregular seas affordable; the error is bounded by the expansion's third-order remainder,
 //   sum a k^3 R^3 / 6 (R the station radius), plus the linearisation within a group,
 //   sum a k^2 r^2 / 2 (r the group radius): see MaxWaveModelError().
-//   Seas too short for that (river chop on a small hull): the components are summed exactly at every
-//   vertex of every cluster a crest can reach (by SIMD, LinearWaveField::Heads) and every such
-//   triangle is clipped and integrated; this is the reference's own evaluation, so its only error is
-//   the mesh's linear interpolation of the head between vertices, sum a (k l)^2 / 8 (l the edge).
+//   Seas too short for that, two fallbacks, whichever the error estimate favours (ChooseWaveStations):
+//   on a mesh fine for the waves (river chop on a small hull), the components are summed exactly at
+//   every vertex of every cluster a crest can reach (by SIMD, LinearWaveField::Heads) and every such
+//   triangle is clipped and integrated: the reference's own evaluation, whose only error is the mesh's
+//   linear interpolation of the head between vertices, sum a (k l)^2 / 8 (l the edge); on a coarse mesh,
+//   the field expanded about every cluster's centre, sum a (k r)^2 / 2 (r the cluster radius).
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -60,12 +62,16 @@ class HullPressureIntegrator {
   static constexpr int kTrianglesPerCluster = 4;  // chosen by bench/decay_run_bench.cpp
   static constexpr int kClustersPerGroup = 8;   // bench/wave_run_bench.cpp: waves' group linearisation
   static constexpr int kDefaultStations = 4;  // wave expansions per step (bench/wave_run_bench.cpp)
-  static constexpr int kPerVertex = 0;  // `stations` value: sum the field at every reachable vertex
+  static constexpr int kPerVertex = 0;   // `stations` value: sum the field at every reachable vertex
+  static constexpr int kPerCluster = -1; // `stations` value: expand about every cluster instead
 
   // `stations`: how many points the wave field is expanded about; as many as there are groups makes
-  // every group its own station (see ChooseWaveStations in sim/). kPerVertex keeps kDefaultStations
-  // stations only for the mean water motion (PressureStats).
-  explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations);
+  // every group its own station (see ChooseWaveStations in sim/). kPerVertex and kPerCluster keep
+  // kDefaultStations stations only for the mean water motion (PressureStats).
+  // In per-cluster mode, groups wholly deeper than `deep_group_depth` [m] (where the short waves have
+  // died away) still take one expansion about their centre.
+  explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations,
+                                  double deep_group_depth = 1e300);
 
   // The wave expansions of one evaluation, kept by the caller so that a step allocates nothing.
   // Copyable; one per thread that evaluates.
@@ -93,6 +99,9 @@ class HullPressureIntegrator {
   double GroupRadius() const { return group_radius_; }
   std::size_t StationCount() const { return stations_.size(); }
   bool PerVertex() const { return per_vertex_; }
+  bool PerCluster() const { return per_cluster_; }
+  std::size_t ClusterCount() const { return clusters_.size(); }
+  double ClusterRadius() const { return cluster_radius_; }
   std::size_t VertexCount() const { return vertices_B_.size(); }
   // Area-weighted mean edge length [m]: the l of the per-vertex mode's interpolation error.
   double EdgeLength() const { return edge_length_; }
@@ -161,6 +170,8 @@ class HullPressureIntegrator {
   // mean water motion over the wet ones.
   void ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach,
                         std::vector<WaveExpansion>& expansion, PressureStats& stats) const;
+  void IntegrateGroupPerCluster(const Cluster& g, const Pose& pose, const WaveField& waves, double t, double reach,
+                                Wrench& sum, PressureStats& stats) const;
   void IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach, Scratch& scratch,
                           Wrench& sum, PressureStats& stats) const;
   // Depth d = z + zeta and head h = z + q linearised about a body point from an expansion (its station's,
@@ -172,8 +183,10 @@ class HullPressureIntegrator {
   std::vector<Cluster> clusters_;  // level 0
   std::vector<Cluster> groups_;    // level 1
   std::vector<Vec3> stations_;     // [m] body frame
-  double station_radius_ = 0, group_radius_ = 0, edge_length_ = 0;
-  bool per_vertex_ = false;  // waves: the field is summed at every vertex a crest can reach
+  double station_radius_ = 0, group_radius_ = 0, cluster_radius_ = 0, edge_length_ = 0;
+  bool per_vertex_ = false;   // waves: the field is summed at every vertex a crest can reach
+  bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
+  double deep_group_depth_ = 1e300;
 };
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,
