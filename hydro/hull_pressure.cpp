@@ -89,8 +89,7 @@ void HullPressureIntegrator::SortTriangles(const TriangleMesh& mesh_B) {
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) {
-      unsorted[i].v[k] = static_cast<std::size_t>(mesh_B.triangles[i][k]);
-      unsorted[i].r[k] = mesh_B.vertices[unsorted[i].v[k]];
+      unsorted[i].r[k] = mesh_B.vertices[mesh_B.triangles[i][k]];
       lo = lo.cwiseMin(unsorted[i].r[k]);
       hi = hi.cwiseMax(unsorted[i].r[k]);
     }
@@ -103,7 +102,10 @@ void HullPressureIntegrator::SortTriangles(const TriangleMesh& mesh_B) {
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return codes[a] < codes[b]; });
   triangles_.reserve(n);
+  corners_.reserve(n);
   for (std::size_t i : order) {
+    const auto& c = mesh_B.triangles[i];
+    corners_.push_back({static_cast<std::size_t>(c[0]), static_cast<std::size_t>(c[1]), static_cast<std::size_t>(c[2])});
     Triangle t = unsorted[i];
     t.S = 0.5 * (t.r[1] - t.r[0]).cross(t.r[2] - t.r[0]);
     t.sum = t.r[0] + t.r[1] + t.r[2];
@@ -425,7 +427,7 @@ void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveFiel
       }
       scratch.reached.push_back(ci);
       for (std::size_t i = clusters_[ci].begin; i < clusters_[ci].end; ++i) {
-        for (std::size_t v : triangles_[i].v) {
+        for (std::size_t v : corners_[i]) {
           if (scratch.slot[v] >= 0) continue;
           scratch.slot[v] = static_cast<int>(scratch.vertex.size());
           scratch.vertex.push_back(v);
@@ -449,7 +451,7 @@ void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveFiel
       const Triangle& tri = triangles_[i];
       std::array<double, 3> d, h;
       for (int k = 0; k < 3; ++k) {
-        const auto j = static_cast<std::size_t>(scratch.slot[tri.v[k]]);
+        const auto j = static_cast<std::size_t>(scratch.slot[corners_[i][static_cast<std::size_t>(k)]]);
         d[k] = scratch.z[j] + scratch.zeta[j];
         h[k] = scratch.z[j] + scratch.q[j];
       }

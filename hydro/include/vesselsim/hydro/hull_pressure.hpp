@@ -110,7 +110,6 @@ class HullPressureIntegrator {
  private:
   struct Triangle {
     std::array<Vec3, 3> r;   // [m] body frame
-    std::array<std::size_t, 3> v{};  // indices into vertices_B_
     Vec3 S = Vec3::Zero();   // [m^2] vector area
     Vec3 sum = Vec3::Zero(); // [m] r0 + r1 + r2
   };
@@ -180,6 +179,9 @@ class HullPressureIntegrator {
 
   std::vector<Vec3> vertices_B_;  // [m] the mesh's vertices, shared by its triangles
   std::vector<Triangle> triangles_;
+  // triangles_[i]'s corners as indices into vertices_B_, for the per-vertex mode; apart from Triangle
+  // so that the calm-water loop does not carry them (bench/decay_run_bench.cpp).
+  std::vector<std::array<std::size_t, 3>> corners_;
   std::vector<Cluster> clusters_;  // level 0
   std::vector<Cluster> groups_;    // level 1
   std::vector<Vec3> stations_;     // [m] body frame
