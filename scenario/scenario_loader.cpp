@@ -166,8 +166,9 @@ HullSpec ReadHull(YamlReader& hull) {
       hull.Error("file", "the path of a closed mesh file (OBJ, STL, glTF)", "no value");
     } else {
       m.path = Resolve(file, m.path_mark.file);
-      if (!fs::is_regular_file(m.path)) {
-        hull.Error("file", "an existing mesh file", "'" + m.path + "' does not exist");
+      std::error_code ec;
+      if (!fs::is_regular_file(m.path, ec)) {
+        hull.Error("file", "an existing mesh file", MissingFile(m.path, ec));
       } else {
         try {
           auto loaded = std::make_shared<LoadedMesh>();
@@ -373,8 +374,9 @@ void ReadFirmware(YamlReader& r, AutopilotSpec& a) {
   const std::string file = r.Text("firmware", "");
   if (file.empty()) return;
   a.firmware = Resolve(file, a.firmware_mark.file);
-  if (!fs::exists(a.firmware)) {
-    r.Error("firmware", "an ELF built for the ATmega2560 or an Arduino sketch folder", "'" + a.firmware + "' does not exist");
+  std::error_code ec;
+  if (!fs::exists(a.firmware, ec)) {
+    r.Error("firmware", "an ELF built for the ATmega2560 or an Arduino sketch folder", MissingFile(a.firmware, ec));
   }
   if (a.mode == "manoeuvre") {
     r.Error("mode", "heading or mission with a firmware (the sketch flies those two: its mode switch)", "manoeuvre");
@@ -639,7 +641,7 @@ VesselSpec ReadVessel(YamlReader& v) {
 // path or a file is not a mapping (both reported).
 std::vector<YamlReader::Layer> VesselFileLayers(const YAML::Node& vessel, const std::string& file, Diagnostics& diag) {
   std::vector<YamlReader::Layer> layers;
-  std::set<std::string> visited{fs::weakly_canonical(file).string()};
+  std::set<std::string> visited{CanonicalName(file)};
   YAML::Node naming;
   naming.reset(vessel);
   std::string naming_file = file;
@@ -650,7 +652,7 @@ std::vector<YamlReader::Layer> VesselFileLayers(const YAML::Node& vessel, const 
       break;
     }
     const std::string base_path = Resolve(naming["from"].Scalar(), naming_file);
-    if (!visited.insert(fs::weakly_canonical(base_path).string()).second) {
+    if (!visited.insert(CanonicalName(base_path)).second) {
       diag.Add({at, "a chain of vessel files that ends", "'" + base_path + "' named again (a cycle)", {}});
       break;
     }

@@ -209,7 +209,7 @@ SweepSpec LoadSweep(const std::string& path) {
   const std::string scenario = top.Text("scenario", "");
   s.scenario = fs::path(scenario).is_absolute() ? scenario : (fs::path(path).parent_path() / scenario).lexically_normal().string();
   if (scenario.empty()) top.Error("scenario", "the path of the base scenario", "no value");
-  else if (!fs::is_regular_file(s.scenario)) top.Error("scenario", "a scenario file", "'" + s.scenario + "' does not exist");
+  else if (std::error_code ec; !fs::is_regular_file(s.scenario, ec)) top.Error("scenario", "a scenario file", MissingFile(s.scenario, ec));
   ReadCommon(top, s);
   Draws draws{static_cast<std::uint64_t>(top.Integer("draw_seed", 0, 2147483647, 1))};
   ReadAxes(top, s, draws);

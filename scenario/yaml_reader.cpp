@@ -1,6 +1,7 @@
 #include "yaml_reader.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <cmath>
@@ -294,6 +295,17 @@ std::string ReadFile(const std::string& path, const SourceMark& named_at) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+std::string MissingFile(const std::string& path, const std::error_code& ec) {
+  if (!ec || ec == std::errc::no_such_file_or_directory) return "'" + path + "' does not exist";
+  return "'" + path + "' cannot be examined: " + ec.message();
+}
+
+std::string CanonicalName(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+  return ec ? std::filesystem::path(path).lexically_normal().string() : canonical.string();
 }
 
 std::optional<YAML::Node> YamlReader::RawNode(const std::string& key) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <Eigen/Core>
@@ -127,6 +128,13 @@ void ReportDuplicateKeys(const YAML::Node& node, const std::string& file, Diagno
 YAML::Node ParseYaml(const std::string& text, const std::string& file);
 // A file's whole text; InputError at `named_at` (where the file was named) when it cannot be read.
 std::string ReadFile(const std::string& path, const SourceMark& named_at);
+// The "found" of a file that is not there, from the error_code of the check that looked for it: "'p'
+// does not exist", or the cause (a name too long, a folder that cannot be searched). The checks take
+// an error_code because the throwing ones would escape as std::filesystem errors (tools/fuzz.sh).
+std::string MissingFile(const std::string& path, const std::error_code& ec);
+// A name for a file that is the same however the path is spelt (weakly canonical), or the path itself
+// made lexically normal where it cannot be examined.
+std::string CanonicalName(const std::string& path);
 
 // How a scalar or a collection looks in an error message.
 std::string DescribeNode(const YAML::Node& node);

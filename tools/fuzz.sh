@@ -24,7 +24,7 @@ cmake --build "$build" -j"$(nproc)" --target "${harnesses[@]/#/vesselsim_fuzz_}"
 # Seeds: what each reader is given in real use. The mesh harness takes the extension from its first
 # byte (0 obj, 1 stl, 2 ply, 3 off, 4 gltf).
 seed() { mkdir -p "$build/corpus/$1"; }
-seed scenario_loader && cp scenarios/*.yaml sweeps/*.yaml "$build/corpus/scenario_loader/"
+seed scenario_loader && cp scenarios/*.yaml sweeps/*.yaml tests/data/fuzz_findings/*.yaml "$build/corpus/scenario_loader/"
 seed vessel_file && cp assets/vessels/*.yaml "$build/corpus/vessel_file/"
 seed mesh_file && for f in assets/meshes/*.obj tests/data/fuzz_findings/*.obj; do { printf '\x00'; cat "$f"; } > "$build/corpus/mesh_file/$(basename "$f")"; done
 seed csv_reader && cp assets/standards/*.csv tests/data/*.csv "$build/corpus/csv_reader/"

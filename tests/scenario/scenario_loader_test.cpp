@@ -121,6 +121,22 @@ TEST(ScenarioLoader, AnObjWhoseFacesNameMissingVerticesIsAnInputError) {
   EXPECT_NE(p[0].found.find("mesh_obj_face_index_past_the_vertices.obj"), std::string::npos) << p[0].found;
 }
 
+// Found by tools/fuzz.sh (scenario_loader harness, tests/data/fuzz_findings/scenario_from_name_too_long.yaml):
+// a file name longer than the system allows (255 bytes) made the existence checks throw
+// std::filesystem_error past the loader. Every file a scenario names is looked for without throwing.
+TEST(ScenarioLoader, AFileNameTooLongForTheSystemIsAnInputErrorAtItsKey) {
+  const std::string name(300, 'n');
+  const auto from = Problems("vessel:\n  from: " + name + ".yaml\n", "/tmp/scenarios/x.yaml");
+  ASSERT_EQ(from.size(), 1u);
+  EXPECT_EQ(from[0].where.key_path, "vessel.from");
+  const auto mesh = Problems("vessel:\n  hull: {type: mesh, file: " + name + ".stl}\n"
+                             "  mass_properties: {mass_kg: 10, cg_m: [0, 0, 0], inertia_kgm2: [1, 1, 1]}\n",
+                             "/tmp/x.yaml");  // a folder that exists: the name itself is what fails
+  ASSERT_EQ(mesh.size(), 1u);
+  EXPECT_EQ(mesh[0].where.key_path, "vessel.hull.file");
+  EXPECT_NE(mesh[0].found.find("cannot be examined"), std::string::npos) << mesh[0].found;
+}
+
 TEST(ScenarioLoader, LogRateMustBeAWholeMultipleOfTheStep) {
   const auto p = Problems(Replace(kBox, "log_rate_hz: 100", "log_rate_hz: 300"));
   ASSERT_EQ(p.size(), 1u);
