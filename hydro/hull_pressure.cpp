@@ -357,15 +357,19 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
 void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField& waves, double t, Scratch& scratch,
                                               Wrench& sum, PressureStats& stats) const {
   const double reach = waves.MaxElevation();
-  std::vector<WaveExpansion>& expansion = scratch.expansion;
-  ExpandAtStations(pose, waves, t, reach, expansion, stats);
-  const auto fields_at = [&](const Vec3& centre_B, int station) {
-    return Linearise(expansion[static_cast<std::size_t>(station)], centre_B, pose);
-  };
   if (per_vertex_) {
     IntegratePerVertex(pose, waves, t, reach, scratch, sum, stats);
     return;
   }
+  // The fallbacks expand no stations, so their damping sees still water (the mean orbital velocity
+  // stays zero): so since the per-cluster mode was written, and the Cummins RAO check
+  // (tests/experiments/rao_sweep_test.cpp), whose frequency domain damps absolute velocity, is pinned
+  // to it (a finding left open: issue 13's note).
+  std::vector<WaveExpansion>& expansion = scratch.expansion;
+  if (!per_cluster_) ExpandAtStations(pose, waves, t, reach, expansion, stats);
+  const auto fields_at = [&](const Vec3& centre_B, int station) {
+    return Linearise(expansion[static_cast<std::size_t>(station)], centre_B, pose);
+  };
   WetSums unused;  // only calm water gathers wholly wet parts for the end
   for (const Cluster& g : groups_) {
     // Cheap cull before any wave model: the box cannot reach the highest crest.
@@ -385,10 +389,7 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
                                               std::vector<WaveExpansion>& expansion, PressureStats& stats) const {
   expansion.resize(stations_.size());
   int wet_stations = 0;
-  // The fallbacks expand nothing here: their damping has seen still water since the per-cluster mode
-  // was written, and the Cummins RAO check (tests/experiments/rao_sweep_test.cpp), whose frequency
-  // domain damps absolute velocity, is pinned to that (a finding left open: issue 13's note).
-  for (std::size_t s = 0; s < (per_vertex_ || per_cluster_ ? 0 : stations_.size()); ++s) {
+  for (std::size_t s = 0; s < stations_.size(); ++s) {
     const Vec3 at = pose.R_NB * stations_[s] + pose.p_NB_N;
     // A station farther above the mean level than any wave can reach serves only dry groups.
     if (at.z() + reach + station_radius_ < 0) continue;
@@ -414,7 +415,7 @@ void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveFiel
   };
   scratch.reached.clear();
   scratch.vertex.clear();
-  scratch.slot.assign(vertices_B_.size(), -1);
+  scratch.slot.resize(vertices_B_.size(), -1);  // all -1 between calls: reset below, slot by slot
   for (const Cluster& g : groups_) {
     if (out_of_reach(g)) {
       ++stats.dry_groups;
@@ -459,6 +460,7 @@ void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveFiel
     }
     stats.clipped_triangles += clusters_[ci].end - clusters_[ci].begin;
   }
+  for (std::size_t v : scratch.vertex) scratch.slot[v] = -1;
 }
 
 void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Pose& pose, const WaveField& waves,

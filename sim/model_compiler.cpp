@@ -156,6 +156,52 @@ NaturalPeriods EstimateNaturalPeriods(const Mat6& M, const hydro::HydrostaticRep
 // (a sea whose shortest waves are short for the hull). Against evaluating every component at every
 // vertex, the RMS force error measured on the default SWATH was about a quarter of estimate / sigma:
 // 4 % at 0.17 (benchmark sea, 4 stations), 12 % at 0.54 (Tp 1.5 s chop on a catamaran).
+struct WaveModelChoice {
+  std::shared_ptr<hydro::HullPressureIntegrator> pressure;
+  std::string method;  // Model::wave_method
+  double error = 0;    // estimated RMS error [m of head]
+};
+
+WaveModelChoice ChooseStations(const hydro::TriangleMesh& hull, const hydro::LinearWaveField& sea, double tolerance) {
+  WaveModelChoice c{nullptr, "stations", 0.0};
+  for (int stations = hydro::HullPressureIntegrator::kDefaultStations;; stations *= 2) {
+    c.pressure = std::make_shared<hydro::HullPressureIntegrator>(hull, stations);
+    c.error = hydro::RmsWaveModelError(sea.components(), c.pressure->StationRadius(), c.pressure->GroupRadius());
+    if (c.error <= tolerance || c.pressure->StationCount() >= c.pressure->GroupCount()) return c;
+  }
+}
+
+// Seas short for the groups. On a mesh whose edges are short for the waves, sum the components at every
+// vertex a crest can reach: exactly what the reference evaluation does, leaving only the mesh's linear
+// interpolation between vertices. Its estimate must sit well inside the tolerance: on facets long for
+// the waves the vertices' interpolation integrates worse than the clusters' centred expansions (the box
+// of tests/experiments/rao_sweep_test.cpp, 0.5 m facets, 15 % off in pitch with vertices at an
+// estimate of 0.85 tolerance, within 4 % with clusters).
+WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::LinearWaveField& sea, double tolerance) {
+  auto per_vertex = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerVertex);
+  const double vertex_error = hydro::RmsWaveModelError(sea.components(), 0.0, per_vertex->EdgeLength() / 2);
+  if (vertex_error <= 0.25 * tolerance) return {per_vertex, "vertices", vertex_error};
+  // A coarse mesh: the field expanded about every cluster's centre (exact to first order there). Below
+  // some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one expansion:
+  // the shallowest depth where the group linearisation's RMS error is within tolerance. (The groups
+  // are the same in every mode, so the per-vertex integrator's group radius serves.)
+  const double group_radius = per_vertex->GroupRadius();
+  const auto deep_error = [&](double depth) {
+    double sum = 0;
+    for (const auto& c : sea.components()) {
+      const double kr = c.k * group_radius;
+      const double e = c.amplitude * std::exp(-c.k * depth) * std::min(2.0, kr * kr / 2);
+      sum += 0.5 * e * e;
+    }
+    return std::sqrt(sum);
+  };
+  double deep = 0;
+  while (deep < 100 && deep_error(deep) > tolerance) deep += 0.01;
+  auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
+  const double error = std::max(hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius()), deep_error(deep));
+  return {per_cluster, "clusters", error};
+}
+
 void ChooseWaveStations(Model& m) {
   const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m.waves.get());
   if (!sea) {  // a wave field without components to estimate from: the default stations
@@ -163,53 +209,18 @@ void ChooseWaveStations(Model& m) {
     return;
   }
   m.wave_model_tolerance_m = 0.2 * sea->SignificantHeight() / 4;
-  std::shared_ptr<hydro::HullPressureIntegrator> chosen;
-  double error = 0;
-  for (int stations = hydro::HullPressureIntegrator::kDefaultStations;; stations *= 2) {
-    chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, stations);
-    error = hydro::RmsWaveModelError(sea->components(), chosen->StationRadius(), chosen->GroupRadius());
-    if (error <= m.wave_model_tolerance_m || chosen->StationCount() >= chosen->GroupCount()) break;
+  WaveModelChoice choice = ChooseStations(m.hull_B, *sea, m.wave_model_tolerance_m);
+  if (choice.error > m.wave_model_tolerance_m) {
+    choice = ChooseFallback(m.hull_B, *sea, m.wave_model_tolerance_m);
+    m.warnings.push_back(choice.method == "vertices"
+                             ? "the sea's short waves need the wave field at every hull vertex a crest can reach (of " +
+                                   std::to_string(choice.pressure->VertexCount()) + "): slower"
+                             : "the sea's short waves need the wave field at every hull cluster (" +
+                                   std::to_string(choice.pressure->ClusterCount()) + " points a step): slower");
   }
-  m.wave_method = "stations";
-  if (error > m.wave_model_tolerance_m) {
-    // Short waves for the groups. On a mesh whose edges are short for the waves, sum the components at
-    // every vertex a crest can reach: exactly what the reference evaluation does, leaving only the
-    // mesh's linear interpolation between vertices. Its estimate must sit well inside the tolerance:
-    // on facets long for the waves the vertices' interpolation integrates worse than the clusters'
-    // centred expansions (the box of tests/experiments/rao_sweep_test.cpp, 0.5 m facets, 15 % off in
-    // pitch with vertices at an estimate of 0.85 tolerance, within 4 % with clusters).
-    auto per_vertex = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
-    const double vertex_error = hydro::RmsWaveModelError(sea->components(), 0.0, per_vertex->EdgeLength() / 2);
-    if (vertex_error <= 0.25 * m.wave_model_tolerance_m) {
-      chosen = per_vertex;
-      error = vertex_error;
-      m.wave_method = "vertices";
-      m.warnings.push_back("the sea's short waves need the wave field at every hull vertex a crest can reach (of " +
-                           std::to_string(chosen->VertexCount()) + "): slower");
-    } else {
-      // A coarse mesh: the field expanded about every cluster's centre (exact to first order there),
-      // the better of the two where facets are long for the waves.
-      // Below some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one
-      // expansion: the shallowest depth where the group linearisation's RMS error is within tolerance.
-      const hydro::HullPressureIntegrator probe(m.hull_B, hydro::HullPressureIntegrator::kPerCluster);
-      const auto deep_error = [&](double depth) {
-        double sum = 0;
-        for (const auto& c : sea->components()) {
-          const double kr = c.k * probe.GroupRadius();
-          const double e = c.amplitude * std::exp(-c.k * depth) * std::min(2.0, kr * kr / 2);
-          sum += 0.5 * e * e;
-        }
-        return std::sqrt(sum);
-      };
-      double deep = 0;
-      while (deep < 100 && deep_error(deep) > m.wave_model_tolerance_m) deep += 0.01;
-      chosen = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, hydro::HullPressureIntegrator::kPerCluster, deep);
-      error = std::max(hydro::RmsWaveModelError(sea->components(), 0.0, chosen->ClusterRadius()), deep_error(deep));
-      m.wave_method = "clusters";
-      m.warnings.push_back("the sea's short waves need the wave field at every hull cluster (" +
-                           std::to_string(chosen->ClusterCount()) + " points a step): slower");
-    }
-  }
+  const auto& chosen = choice.pressure;
+  const double error = choice.error;
+  m.wave_method = choice.method;
   m.pressure = chosen;
   m.wave_stations = m.wave_method == "stations" ? static_cast<int>(chosen->StationCount()) : 0;
   m.wave_points = m.wave_method == "vertices"   ? static_cast<int>(chosen->VertexCount())

@@ -13,14 +13,9 @@
 namespace vesselsim::hydro {
 namespace {
 
+// The table a wave field builds for its own sums.
 detail::ComponentTable Table(const std::vector<WaveComponent>& components, double depth) {
-  std::vector<detail::ComponentTable::Entry> entries;
-  for (const auto& c : components) {
-    const double bottom = std::isfinite(depth) ? std::exp(-2 * c.k * depth) : 0.0;
-    entries.push_back({c.amplitude, c.omega, c.phase, c.k * std::cos(c.direction), c.k * std::sin(c.direction), c.k,
-                       std::cos(c.direction), std::sin(c.direction), bottom});
-  }
-  return detail::ComponentTable(entries);
+  return LinearWaveField(components, depth, 0.0).table();
 }
 
 std::array<double, 22> Fields(const detail::WaveSums& s) {

@@ -78,7 +78,7 @@ class HullPressureIntegrator {
   struct Scratch {
     std::vector<WaveExpansion> expansion;
     // Per-vertex mode: the clusters a crest can reach, each vertex's slot in the point arrays (-1: not
-    // needed this step), the points in NED and the field there.
+    // needed this step; left all -1 after each call), the points in NED and the field there.
     std::vector<std::size_t> reached;
     std::vector<int> slot;
     std::vector<std::size_t> vertex;

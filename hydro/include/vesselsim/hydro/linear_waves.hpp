@@ -71,6 +71,8 @@ class LinearWaveField final : public WaveField {
   double MaxElevation() const override { return max_elevation_; }
 
   const std::vector<WaveComponent>& components() const { return components_; }
+  // The components as the SIMD sums take them (wave_sums.hpp).
+  const detail::ComponentTable& table() const { return table_; }
   double Ramp(double t) const;
   // Spectral moment m0 = sum a^2 / 2 and Hs = 4 sqrt(m0) of the components (REFERENCES.md).
   double SignificantHeight() const;
