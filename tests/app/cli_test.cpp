@@ -28,10 +28,7 @@ std::string WriteFile(const fs::path& path, const std::string& text) {
   return path.string();
 }
 
-nlohmann::json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
+using testing::ReadJson;
 
 TEST(Cli, RunWritesTheLogAndASummaryWithTheContractKeys) {
   const fs::path dir = TempDir("run");

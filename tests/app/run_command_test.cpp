@@ -38,10 +38,7 @@ std::string LongScenario(const fs::path& dir) {
   return path.string();
 }
 
-nlohmann::json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
+using testing::ReadJson;
 
 // The binary started in the background, its output to files; waited for with Wait.
 struct Background {

@@ -24,10 +24,7 @@ namespace fs = std::filesystem;
 using testing::CliResult;
 using testing::RunBinary;
 
-nlohmann::json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
+using testing::ReadJson;
 
 // Every file but summary.json is listed with its true size and SHA-256, and nothing else is.
 void ExpectClosedBySummary(const fs::path& dir, const std::string& command) {

@@ -3,10 +3,12 @@
 // its exit code, stdout and stderr. VESSELSIM_BINARY is the binary's path, set by tests/CMakeLists.txt.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -69,6 +71,12 @@ inline std::string RunOnTerminal(const std::vector<std::string>& args, const std
   command += " 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   return ReadText(typescript.string());
+}
+
+// A JSON file a command wrote (summary.json, rao.json, ...).
+inline nlohmann::json ReadJson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
 }
 
 }  // namespace vesselsim::testing
