@@ -4,26 +4,46 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <numeric>
 
+#include "vesselsim/base/check.hpp"
 #include "vesselsim/hydro/linear_waves.hpp"
 
 namespace vesselsim::hydro {
 namespace {
 
-// Morton code of a point quantised on a 2^21 grid over the mesh bounds: sorting triangles by it puts
-// neighbours next to each other, whatever order a mesh file lists them in.
-std::uint64_t MortonCode(const Vec3& p, const Vec3& lo, const Vec3& span) {
-  std::uint64_t code = 0;
-  std::array<std::uint64_t, 3> q{};
-  for (int i = 0; i < 3; ++i) {
-    const double u = span[i] > 0 ? (p[i] - lo[i]) / span[i] : 0.0;
-    q[i] = static_cast<std::uint64_t>(std::clamp(u, 0.0, 1.0) * ((1u << 21) - 1));
+// Orders order[begin, end) into runs of at most `unit` spatially compact entries and appends each
+// run's end to `ends`: recursive bisection of the centroids' bounding box at the middle of its widest
+// axis (at the median when one side would be empty). Halving space, not the count, keeps every run
+// compact on a surface mesh: runs of a fixed count, by a space-filling curve or median splits, were
+// 0.3 m across on the SWATH, as thin slabs reaching across several pipes.
+void Bisect(std::vector<std::size_t>& order, std::size_t begin, std::size_t end, std::size_t unit,
+            const std::vector<Vec3>& centroid, std::vector<std::size_t>& ends) {
+  if (end - begin <= unit) {
+    ends.push_back(end);
+    return;
   }
-  for (int bit = 20; bit >= 0; --bit) {
-    for (int i = 0; i < 3; ++i) code = (code << 1) | ((q[i] >> bit) & 1u);
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (std::size_t i = begin; i < end; ++i) {
+    lo = lo.cwiseMin(centroid[order[i]]);
+    hi = hi.cwiseMax(centroid[order[i]]);
   }
-  return code;
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  const double middle = 0.5 * (lo[axis] + hi[axis]);
+  const auto first = order.begin() + static_cast<std::ptrdiff_t>(begin), last = order.begin() + static_cast<std::ptrdiff_t>(end);
+  auto split = std::stable_partition(first, last, [&](std::size_t t) { return centroid[t][axis] < middle; });
+  if (split == first || split == last) {  // coincident centroids along the axis: split the count
+    split = first + static_cast<std::ptrdiff_t>((end - begin) / 2);
+    std::nth_element(first, split, last, [&](std::size_t a, std::size_t b) {
+      const double ka = centroid[a][axis], kb = centroid[b][axis];
+      return ka < kb || (ka == kb && a < b);  // ties by index: the same order on every platform
+    });
+  }
+  const auto mid = static_cast<std::size_t>(split - order.begin());
+  Bisect(order, begin, mid, unit, centroid, ends);
+  Bisect(order, mid, end, unit, centroid, ends);
 }
 
 // Deterministic k-means of points into at most `count` centres, seeded by farthest-point sampling.
@@ -72,35 +92,55 @@ std::vector<int> Partition(const std::vector<Vec3>& points, int count, std::vect
 }  // namespace
 
 HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations, double deep_group_depth)
-    : vertices_B_(mesh_B.vertices),
-      per_vertex_(stations == kPerVertex),
-      per_cluster_(stations == kPerCluster),
-      deep_group_depth_(deep_group_depth) {
-  SortTriangles(mesh_B);
-  BuildClusters();
-  BuildGroups();
-  PlaceStations(per_vertex_ || per_cluster_ ? kDefaultStations : std::max(1, stations));
-  MeasureRadii();
+    : HullPressureIntegrator(mesh_B, {WaveLevel{stations == kPerVertex || stations == kPerCluster ? kDefaultStations
+                                                                                                   : std::max(1, stations)}}) {
+  per_vertex_ = stations == kPerVertex;
+  per_cluster_ = stations == kPerCluster;
+  deep_group_depth_ = deep_group_depth;
 }
 
-void HullPressureIntegrator::SortTriangles(const TriangleMesh& mesh_B) {
+HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, const std::vector<WaveLevel>& levels)
+    : vertices_B_(mesh_B.vertices) {
+  std::vector<std::size_t> cluster_ends, group_ends;
+  SortTriangles(mesh_B, cluster_ends, group_ends);
+  BuildClusters(cluster_ends);
+  BuildGroups(group_ends);
+  BuildSecondSums();
+  BuildClusterCorners();
+  std::size_t offset = 0;
+  for (const WaveLevel& l : levels) {
+    DetailLevel level = PlaceStations(l.stations);
+    level.begin = l.begin;
+    level.end = l.end;
+    level.offset = offset;
+    offset += level.stations.size();
+    levels_.push_back(std::move(level));
+  }
+  VESSELSIM_CHECK(!levels_.empty(), "a hull pressure integrator has at least one level of wave stations");
+  MeasureRadii();
+  BuildRuns();
+}
+
+void HullPressureIntegrator::SortTriangles(const TriangleMesh& mesh_B, std::vector<std::size_t>& cluster_ends,
+                                           std::vector<std::size_t>& group_ends_in_clusters) {
   const std::size_t n = mesh_B.triangles.size();
   std::vector<Triangle> unsorted(n);
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      unsorted[i].r[k] = mesh_B.vertices[mesh_B.triangles[i][k]];
-      lo = lo.cwiseMin(unsorted[i].r[k]);
-      hi = hi.cwiseMax(unsorted[i].r[k]);
-    }
+    for (int k = 0; k < 3; ++k) unsorted[i].r[k] = mesh_B.vertices[mesh_B.triangles[i][k]];
   }
-  std::vector<std::uint64_t> codes(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    codes[i] = MortonCode((unsorted[i].r[0] + unsorted[i].r[1] + unsorted[i].r[2]) / 3.0, lo, hi - lo);
-  }
+  std::vector<Vec3> centroid(n);
+  for (std::size_t i = 0; i < n; ++i) centroid[i] = (unsorted[i].r[0] + unsorted[i].r[1] + unsorted[i].r[2]) / 3.0;
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return codes[a] < codes[b]; });
+  // Groups first, then the clusters inside each group.
+  std::vector<std::size_t> group_ends;
+  Bisect(order, 0, n, kTrianglesPerCluster * kClustersPerGroup, centroid, group_ends);
+  std::size_t begin = 0;
+  for (std::size_t end : group_ends) {
+    Bisect(order, begin, end, kTrianglesPerCluster, centroid, cluster_ends);
+    group_ends_in_clusters.push_back(cluster_ends.size());
+    begin = end;
+  }
   triangles_.reserve(n);
   corners_.reserve(n);
   for (std::size_t i : order) {
@@ -126,10 +166,9 @@ HullPressureIntegrator::Cluster HullPressureIntegrator::MakeCluster(std::size_t 
 }
 
 // Level 0: runs of kTrianglesPerCluster triangles.
-void HullPressureIntegrator::BuildClusters() {
-  const std::size_t n = triangles_.size();
-  for (std::size_t begin = 0; begin < n; begin += kTrianglesPerCluster) {
-    const std::size_t end = std::min(n, begin + kTrianglesPerCluster);
+void HullPressureIntegrator::BuildClusters(const std::vector<std::size_t>& ends) {
+  std::size_t begin = 0;
+  for (std::size_t end : ends) {
     Vec3 lo_c = Vec3::Constant(1e300), hi_c = Vec3::Constant(-1e300);
     WetSums sums;
     for (std::size_t i = begin; i < end; ++i) {
@@ -147,13 +186,14 @@ void HullPressureIntegrator::BuildClusters() {
       sums.m += centroid.cross(t.S);
     }
     clusters_.push_back(MakeCluster(begin, end, lo_c, hi_c, sums));
+    begin = end;
   }
 }
 
 // Level 1: runs of kClustersPerGroup clusters.
-void HullPressureIntegrator::BuildGroups() {
-  for (std::size_t begin = 0; begin < clusters_.size(); begin += kClustersPerGroup) {
-    const std::size_t end = std::min(clusters_.size(), begin + kClustersPerGroup);
+void HullPressureIntegrator::BuildGroups(const std::vector<std::size_t>& ends) {
+  std::size_t begin = 0;
+  for (std::size_t end : ends) {
     Vec3 lo_g = Vec3::Constant(1e300), hi_g = Vec3::Constant(-1e300);
     WetSums sums;
     for (std::size_t i = begin; i < end; ++i) {
@@ -163,38 +203,122 @@ void HullPressureIntegrator::BuildGroups() {
       sums += c.sums;
     }
     groups_.push_back(MakeCluster(begin, end, lo_g, hi_g, sums));
+    begin = end;
   }
 }
 
-void HullPressureIntegrator::PlaceStations(int stations) {
-  std::vector<Vec3> group_centres;
-  for (const Cluster& g : groups_) group_centres.push_back(g.centre);
-  const std::vector<int> label = Partition(group_centres, stations, stations_);
-  for (std::size_t g = 0; g < groups_.size(); ++g) groups_[g].station = label[g];
+// Per triangle (normal n, area A): T_ab = n int r_a r_b dA, and U_ab = (int r_a r_b r dA) x n by the
+// seven-point rule exact for cubics (weights 1/20 at the corners, 2/15 at the edge midpoints, 9/20 at the
+// centroid; Strang & Fix 1973, An Analysis of the Finite Element Method, table 4.1). Exact, not the
+// clipped triangles' linear interpolation between corners: on facets long for the waves (the 0.5 m
+// panels of tests/experiments/rao_sweep_test.cpp) interpolation is off by (k l)^2 / 8, 8 % in heave there.
+void HullPressureIntegrator::BuildSecondSums() {
+  static constexpr int kPairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+  cluster_second_.assign(clusters_.size(), SecondSums{});
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) {
+      const Triangle& t = triangles_[i];
+      const double area = t.S.norm();
+      if (area == 0.0) continue;
+      const Vec3 n = t.S / area;
+      const Mat3 Q = TriangleSecondMoment(t.r[0], t.r[1], t.r[2], area);
+      const std::array<std::pair<Vec3, double>, 7> rule{{{t.r[0], 1.0 / 20},
+                                                         {t.r[1], 1.0 / 20},
+                                                         {t.r[2], 1.0 / 20},
+                                                         {0.5 * (t.r[0] + t.r[1]), 2.0 / 15},
+                                                         {0.5 * (t.r[1] + t.r[2]), 2.0 / 15},
+                                                         {0.5 * (t.r[2] + t.r[0]), 2.0 / 15},
+                                                         {t.sum / 3.0, 9.0 / 20}}};
+      for (std::size_t p = 0; p < 6; ++p) {
+        const int a = kPairs[p][0], b = kPairs[p][1];
+        Vec3 third = Vec3::Zero();
+        for (const auto& [x, w] : rule) third += (w * area * x[a] * x[b]) * x;
+        cluster_second_[c].T[p] += Q(a, b) * n;
+        cluster_second_[c].U[p] += third.cross(n);
+      }
+    }
+  }
+  group_second_.assign(groups_.size(), SecondSums{});
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    for (std::size_t c = groups_[g].begin; c < groups_[g].end; ++c) group_second_[g] += cluster_second_[c];
+  }
 }
 
-// Radii for the error estimate: area-weighted means over the groups, so that one large flat panel
+void HullPressureIntegrator::BuildClusterCorners() {
+  triangle_corner_.resize(triangles_.size());
+  for (const Cluster& c : clusters_) {
+    const std::size_t begin = cluster_corners_.size();
+    cluster_corner_begin_.push_back(begin);
+    std::vector<std::size_t> seen;  // mesh vertex indices of this cluster's corners
+    for (std::size_t i = c.begin; i < c.end; ++i) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::size_t v = corners_[i][k];
+        auto it = std::find(seen.begin(), seen.end(), v);
+        if (it == seen.end()) {
+          seen.push_back(v);
+          cluster_corners_.push_back(vertices_B_[v]);
+          it = seen.end() - 1;
+        }
+        triangle_corner_[i][k] = static_cast<std::uint8_t>(it - seen.begin());
+      }
+    }
+  }
+  cluster_corner_begin_.push_back(cluster_corners_.size());
+}
+
+void HullPressureIntegrator::BuildRuns() {
+  std::map<std::vector<std::size_t>, std::size_t> run_of;
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    std::vector<std::size_t> models;
+    for (const DetailLevel& level : levels_) models.push_back(level.offset + static_cast<std::size_t>(level.group_station[g]));
+    const auto [it, added] = run_of.try_emplace(models, runs_.size());
+    if (added) runs_.push_back({models, {}});
+    runs_[it->second].groups.push_back(g);
+  }
+}
+
+HullPressureIntegrator::DetailLevel HullPressureIntegrator::PlaceStations(int stations) const {
+  DetailLevel level;
+  std::vector<Vec3> group_centres;
+  for (const Cluster& g : groups_) group_centres.push_back(g.centre);
+  if (static_cast<std::size_t>(stations) >= groups_.size()) {  // every group its own station
+    level.stations = group_centres;
+    level.group_station.resize(groups_.size());
+    std::iota(level.group_station.begin(), level.group_station.end(), 0);
+  } else {
+    level.group_station = Partition(group_centres, stations, level.stations);
+  }
+  level.radius.assign(level.stations.size(), 0.0);
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const auto s = static_cast<std::size_t>(level.group_station[g]);
+    level.radius[s] = std::max(level.radius[s], (groups_[g].centre - level.stations[s]).norm() + groups_[g].half.norm());
+  }
+  return level;
+}
+
+// Radii for the fallbacks' estimates: area-weighted means over the groups, so that one large flat panel
 // (a deck, usually dry) does not stand for the whole hull.
 void HullPressureIntegrator::MeasureRadii() {
+  const DetailLevel& first = levels_.front();
   double area = 0;
-  for (const Cluster& grp : groups_) {
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const Cluster& grp = groups_[g];
     double a = 0;
     for (std::size_t c = grp.begin; c < grp.end; ++c) {
-      for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) a += triangles_[i].S.norm();
-    }
-    area += a;
-    group_radius_ += a * grp.half.norm();
-    for (std::size_t c = grp.begin; c < grp.end; ++c) {
       double ac = 0;
-      for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) ac += triangles_[i].S.norm();
-      cluster_radius_ += ac * clusters_[c].half.norm();
       for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) {
         const Triangle& t = triangles_[i];
         const double edges = (t.r[1] - t.r[0]).norm() + (t.r[2] - t.r[1]).norm() + (t.r[0] - t.r[2]).norm();
+        ac += t.S.norm();
         edge_length_ += t.S.norm() * edges / 3;
       }
+      cluster_radius_ += ac * clusters_[c].half.norm();
+      a += ac;
     }
-    station_radius_ += a * ((grp.centre - stations_[static_cast<std::size_t>(grp.station)]).norm() + grp.half.norm());
+    area += a;
+    group_radius_ += a * grp.half.norm();
+    const Vec3& station = first.stations[static_cast<std::size_t>(first.group_station[g])];
+    station_radius_ += a * ((grp.centre - station).norm() + grp.half.norm());
   }
   if (area > 0) {
     group_radius_ /= area;
@@ -280,7 +404,7 @@ template <bool kHeadIsDepth>
 template <bool kCalm, class FieldsAt>
 void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const FieldsAt& fields_at, Wrench& sum,
                                             WetSums& calm_wet, PressureStats& stats) const {
-  const auto [depth, head] = fields_at(g.centre, g.station);
+  const auto [depth, head] = fields_at(g.centre);
   const int group_state = Classify(g, depth);
   if (group_state < 0) {
     ++stats.dry_groups;
@@ -348,7 +472,7 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
   // d = h = z = w . r + p_z, w the world down axis in body coordinates: exact and shared, so the wholly
   // wet parts are summed first and integrated once.
   const LinearField z{pose.R_NB.row(2).transpose(), pose.p_NB_N.z()};
-  const auto fields_at = [&z](const Vec3&, int) { return std::pair{z, z}; };
+  const auto fields_at = [&z](const Vec3&) { return std::pair{z, z}; };
   WetSums calm_wet;
   for (const Cluster& g : groups_) IntegrateGroup<true>(g, fields_at, sum, calm_wet, stats);
   AddWet(calm_wet, z, sum);
@@ -365,46 +489,190 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
   // stays zero): so since the per-cluster mode was written, and the Cummins RAO check
   // (tests/experiments/rao_sweep_test.cpp), whose frequency domain damps absolute velocity, is pinned
   // to it (a finding left open: issue 13's note).
-  std::vector<WaveExpansion>& expansion = scratch.expansion;
-  if (!per_cluster_) ExpandAtStations(pose, waves, t, reach, expansion, stats);
-  const auto fields_at = [&](const Vec3& centre_B, int station) {
-    return Linearise(expansion[static_cast<std::size_t>(station)], centre_B, pose);
-  };
-  WetSums unused;  // only calm water gathers wholly wet parts for the end
-  for (const Cluster& g : groups_) {
+  if (per_cluster_) {
+    for (const Cluster& g : groups_) {
+      // Cheap cull before any wave model: the box cannot reach the highest crest.
+      if ((pose.R_NB * g.centre + pose.p_NB_N).z() + g.half.norm() + reach <= 0) {
+        ++stats.dry_groups;
+        continue;
+      }
+      IntegrateGroupPerCluster(g, pose, waves, t, reach, sum, stats);
+    }
+    return;
+  }
+  ExpandAtStations(pose, waves, t, reach, scratch.models, stats);
+  for (const StationRun& run : runs_) IntegrateRunInWaves(run, pose, reach, scratch.models, sum, stats);
+}
+
+void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach,
+                                              std::vector<StationModel>& models, PressureStats& stats) const {
+  models.resize(StationCount());
+  const Mat3& R = pose.R_NB;
+  const Eigen::Matrix<double, 2, 3> horizontal = R.topRows<2>();
+  for (const DetailLevel& level : levels_) {
+    Vec3 velocity = Vec3::Zero(), acceleration = Vec3::Zero();
+    int wet_stations = 0;
+    for (std::size_t s = 0; s < level.stations.size(); ++s) {
+      StationModel& model = models[level.offset + s];
+      const Vec3 at = R * level.stations[s] + pose.p_NB_N;
+      // A station farther above the mean level than any wave can reach serves only dry groups.
+      if (at.z() + reach + level.radius[s] < 0) continue;
+      const WaveExpansion e = waves.ExpandBand(at, t, ComponentBand{level.begin, level.end, at.z() - level.radius[s]});
+      ++stats.wave_expansions;
+      // The expansion about `at` as quadratics in body coordinates r, at NED point R r + p:
+      // f(r) = f(at) + grad f . (R r + delta) + (R r + delta)^T H (R r + delta) / 2, delta = p - at.
+      const Vec3 delta = pose.p_NB_N - at;
+      const Eigen::Vector2d dh = delta.head<2>();
+      model.elevation = QuadraticField::From(
+          e.elevation + e.elevation_gradient.dot(dh) + 0.5 * dh.dot(e.elevation_hessian * dh),
+          horizontal.transpose() * (e.elevation_gradient + e.elevation_hessian * dh),
+          horizontal.transpose() * e.elevation_hessian * horizontal);
+      model.head = QuadraticField::From(e.head + e.head_gradient.dot(delta) + 0.5 * delta.dot(e.head_hessian * delta),
+                                        R.transpose() * (e.head_gradient + e.head_hessian * delta),
+                                        R.transpose() * e.head_hessian * R);
+      if (at.z() + e.elevation > 0) {  // a wet station: the water moves the hull there
+        velocity += e.velocity;
+        acceleration += e.acceleration;
+        ++wet_stations;
+      }
+    }
+    // Each level carries its own band: the mean motion is the sum of the levels' means.
+    if (wet_stations > 0) {
+      stats.water_velocity_N += velocity / wet_stations;
+      stats.water_acceleration_N += acceleration / wet_stations;
+    }
+  }
+}
+
+HullPressureIntegrator::QuadraticField HullPressureIntegrator::QuadraticField::From(double value, const Vec3& gradient,
+                                                                                   const Mat3& hessian) {
+  return {{value, gradient.x(), gradient.y(), gradient.z(), 0.5 * hessian(0, 0), 0.5 * hessian(1, 1),
+           0.5 * hessian(2, 2), hessian(0, 1), hessian(0, 2), hessian(1, 2)}};
+}
+
+HullPressureIntegrator::QuadraticField& HullPressureIntegrator::QuadraticField::operator+=(const QuadraticField& o) {
+  for (std::size_t i = 0; i < c.size(); ++i) c[i] += o.c[i];
+  return *this;
+}
+
+namespace {
+// The monomials of QuadraticField at r: x, y, z, x^2, y^2, z^2, xy, xz, yz.
+std::array<double, 9> Monomials(const Vec3& r) {
+  const double x = r.x(), y = r.y(), z = r.z();
+  return {x, y, z, x * x, y * y, z * z, x * y, x * z, y * z};
+}
+double Evaluate(const std::array<double, 10>& c, const std::array<double, 9>& m) {
+  double f = c[0];
+  for (std::size_t i = 0; i < 9; ++i) f += c[i + 1] * m[i];
+  return f;
+}
+}  // namespace
+
+double HullPressureIntegrator::QuadraticField::At(const Vec3& r) const { return Evaluate(c, Monomials(r)); }
+
+HullPressureIntegrator::SecondSums& HullPressureIntegrator::SecondSums::operator+=(const SecondSums& o) {
+  for (std::size_t p = 0; p < 6; ++p) {
+    T[p] += o.T[p];
+    U[p] += o.U[p];
+  }
+  return *this;
+}
+
+int HullPressureIntegrator::Classify(const Cluster& b, const QuadraticField& depth, const std::array<double, 6>& curvature) {
+  // Over the box, f(o + e) = f(o) + grad f(o) . e + (the quadratic part in e), |e_i| <= half_i.
+  const auto& c = depth.c;
+  const Vec3& o = b.centre;
+  const Vec3& e = b.half;
+  const Vec3 gradient(c[1] + 2 * c[4] * o.x() + c[7] * o.y() + c[8] * o.z(),
+                      c[2] + 2 * c[5] * o.y() + c[7] * o.x() + c[9] * o.z(),
+                      c[3] + 2 * c[6] * o.z() + c[8] * o.x() + c[9] * o.y());
+  const double extent = gradient.cwiseAbs().dot(e) + curvature[0] * e.x() * e.x() + curvature[1] * e.y() * e.y() +
+                        curvature[2] * e.z() * e.z() + curvature[3] * e.x() * e.y() + curvature[4] * e.x() * e.z() +
+                        curvature[5] * e.y() * e.z();
+  const double centre_depth = depth.At(o);
+  if (centre_depth + extent <= 0.0) return -1;
+  if (centre_depth - extent >= 0.0) return 1;
+  return 0;
+}
+
+void HullPressureIntegrator::AddWet(const WetSums& w, const SecondSums& second, const QuadraticField& head, Wrench& sum) {
+  const auto& c = head.c;
+  const Vec3 gradient(c[1], c[2], c[3]);
+  Vec3 force = w.P * gradient + c[0] * w.S, torque = w.Mq * gradient - c[0] * w.m;
+  for (std::size_t p = 0; p < 6; ++p) {
+    force += c[p + 4] * second.T[p];
+    torque -= c[p + 4] * second.U[p];
+  }
+  sum.force_B -= 3.0 * force;
+  sum.torque_B += 12.0 * torque;
+}
+
+void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Pose& pose, double reach,
+                                                 const std::vector<StationModel>& models, Wrench& sum,
+                                                 PressureStats& stats) const {
+  // d = z + zeta and h = z + q, z = w . r + p_z exactly, the waves from the run's station on each level.
+  // (A station too high for any crest kept an old model; it serves only groups culled below.)
+  QuadraticField depth = QuadraticField::From(pose.p_NB_N.z(), pose.R_NB.row(2).transpose(), Mat3::Zero());
+  QuadraticField head = depth;
+  for (std::size_t m : run.models) {
+    depth += models[m].elevation;
+    head += models[m].head;
+  }
+  std::array<double, 6> curvature;
+  for (std::size_t i = 0; i < 6; ++i) curvature[i] = std::abs(depth.c[i + 4]);
+  WetSums wet;
+  SecondSums wet_second;
+  bool any_wet = false;
+  for (std::size_t gi : run.groups) {
+    const Cluster& g = groups_[gi];
     // Cheap cull before any wave model: the box cannot reach the highest crest.
     if ((pose.R_NB * g.centre + pose.p_NB_N).z() + g.half.norm() + reach <= 0) {
       ++stats.dry_groups;
       continue;
     }
-    if (per_cluster_) {
-      IntegrateGroupPerCluster(g, pose, waves, t, reach, sum, stats);
-    } else {
-      IntegrateGroup<false>(g, fields_at, sum, unused, stats);
+    const int group_state = Classify(g, depth, curvature);
+    if (group_state < 0) {
+      ++stats.dry_groups;
+      continue;
+    }
+    if (group_state > 0) {
+      ++stats.wet_groups;
+      wet += g.sums;
+      wet_second += group_second_[gi];
+      any_wet = true;
+      continue;
+    }
+    for (std::size_t ci = g.begin; ci < g.end; ++ci) {
+      const Cluster& c = clusters_[ci];
+      const int state = Classify(c, depth, curvature);
+      if (state < 0) {
+        ++stats.dry_clusters;
+        continue;
+      }
+      if (state > 0) {
+        ++stats.wet_clusters;
+        wet += c.sums;
+        wet_second += cluster_second_[ci];
+        any_wet = true;
+        continue;
+      }
+      ++stats.clipped_clusters;
+      std::array<double, 3 * kTrianglesPerCluster> d_at, h_at;
+      const std::size_t first = cluster_corner_begin_[ci], count = cluster_corner_begin_[ci + 1] - first;
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::array<double, 9> m = Monomials(cluster_corners_[first + k]);
+        d_at[k] = Evaluate(depth.c, m);
+        h_at[k] = Evaluate(head.c, m);
+      }
+      for (std::size_t i = c.begin; i < c.end; ++i) {
+        const auto& corner = triangle_corner_[i];
+        AddTriangle<false>(triangles_[i], {d_at[corner[0]], d_at[corner[1]], d_at[corner[2]]},
+                           {h_at[corner[0]], h_at[corner[1]], h_at[corner[2]]}, sum);
+      }
+      stats.clipped_triangles += c.end - c.begin;
     }
   }
-}
-
-void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach,
-                                              std::vector<WaveExpansion>& expansion, PressureStats& stats) const {
-  expansion.resize(stations_.size());
-  int wet_stations = 0;
-  for (std::size_t s = 0; s < stations_.size(); ++s) {
-    const Vec3 at = pose.R_NB * stations_[s] + pose.p_NB_N;
-    // A station farther above the mean level than any wave can reach serves only dry groups.
-    if (at.z() + reach + station_radius_ < 0) continue;
-    expansion[s] = waves.Expand(at, t);
-    ++stats.wave_expansions;
-    if (at.z() + expansion[s].elevation > 0) {  // a wet station: the water moves the hull there
-      stats.water_velocity_N += expansion[s].velocity;
-      stats.water_acceleration_N += expansion[s].acceleration;
-      ++wet_stations;
-    }
-  }
-  if (wet_stations > 0) {
-    stats.water_velocity_N /= wet_stations;
-    stats.water_acceleration_N /= wet_stations;
-  }
+  if (any_wet) AddWet(wet, wet_second, head, sum);
 }
 
 void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach,
@@ -479,7 +747,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Po
     const auto at = exact_at(g.centre);
     const auto& depth = at.first;
     if (depth.At(g.centre) - depth.gradient.cwiseAbs().dot(g.half) >= deep_group_depth_) {
-      IntegrateGroup<false>(g, [&](const Vec3&, int) { return at; }, sum, unused, stats);
+      IntegrateGroup<false>(g, [&](const Vec3&) { return at; }, sum, unused, stats);
       return;
     }
   }
@@ -494,7 +762,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Po
     Cluster single = c;  // a group of one cluster: the same classification and integration
     single.begin = ci;
     single.end = ci + 1;
-    IntegrateGroup<false>(single, [&](const Vec3&, int) { return at; }, sum, unused, stats);
+    IntegrateGroup<false>(single, [&](const Vec3&) { return at; }, sum, unused, stats);
   }
 }
 
@@ -546,6 +814,36 @@ Wrench HullPressureIntegrator::PressureWrenchReference(const Pose& pose, double 
   sum.force_B *= rho_g;
   sum.torque_B *= rho_g;
   return sum;
+}
+
+std::size_t HullPressureIntegrator::StationCount() const {
+  return levels_.back().offset + levels_.back().stations.size();
+}
+
+WaveLevel HullPressureIntegrator::Level(std::size_t level) const {
+  const DetailLevel& l = levels_.at(level);
+  return {static_cast<int>(l.stations.size()), l.begin, l.end};
+}
+
+double HullPressureIntegrator::LevelError(std::size_t level, double k, const Pose& rest, double reach,
+                                          double lift) const {
+  const DetailLevel& l = levels_.at(level);
+  double area = 0, error = 0;
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const Cluster& grp = groups_[g];
+    const double z = (rest.R_NB * grp.centre + rest.p_NB_N).z(), half = grp.half.norm();
+    if (z + half + reach <= 0) continue;  // never wet
+    double a = 0;
+    for (std::size_t c = grp.begin; c < grp.end; ++c) {
+      for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) a += triangles_[i].S.norm();
+    }
+    const auto s = static_cast<std::size_t>(l.group_station[g]);
+    const double kr = k * ((grp.centre - l.stations[s]).norm() + half);
+    const double depth = std::max(0.0, z - half - lift);
+    area += a;
+    error += a * std::min(2.0, kr * kr * kr / 6) * std::exp(-k * depth);
+  }
+  return area > 0 ? error / area : 0.0;
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <random>
 #include <stdexcept>
+#include "vesselsim/base/check.hpp"
 #include "vesselsim/base/units.hpp"
 #include "vesselsim/hydro/wave_sums.hpp"
 
@@ -105,6 +106,8 @@ std::vector<WaveComponent> DrawSea(const SeaSpec& sea, double depth, double g) {
 
 LinearWaveField::LinearWaveField(std::vector<WaveComponent> components, double depth, double ramp_time)
     : components_(std::move(components)), depth_(depth), ramp_time_(ramp_time), max_elevation_(0) {
+  std::stable_sort(components_.begin(), components_.end(),
+                   [](const WaveComponent& a, const WaveComponent& b) { return a.k < b.k; });
   for (const auto& c : components_) {
     max_elevation_ += std::abs(c.amplitude);
     const double cb = std::cos(c.direction), sb = std::sin(c.direction);
@@ -178,8 +181,26 @@ Vec3 LinearWaveField::Velocity(const Vec3& p, double t) const {
   return Ramp(t) * v;
 }
 
-WaveExpansion LinearWaveField::Expand(const Vec3& p, double t) const {
-  const detail::WaveSums s = detail::SumComponents(table_.View(), p.x(), p.y(), p.z(), t);
+WaveExpansion LinearWaveField::Expand(const Vec3& p, double t) const { return ExpandBand(p, t, ComponentBand{}); }
+
+WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const ComponentBand& band) const {
+  // The table in lanes: a band starts on a lane boundary and ends on one or with the components, and
+  // the decayed components (the band's far end, k ascending) are dropped a lane at a time.
+  const detail::ComponentArrays all = table_.View();
+  const std::size_t lanes = detail::ComponentArrays::kLanes, n = components_.size();
+  const std::size_t begin = std::min(band.begin, n);
+  std::size_t end = std::min(band.end, n);
+  VESSELSIM_CHECK(begin % lanes == 0 && (end == n || end % lanes == 0) && begin <= end,
+                  "a component band starts and ends on SIMD lane boundaries");
+  if (band.depth > 0) {
+    const double k_decayed = ComponentBand::kDecayExponent / band.depth;
+    const auto first = components_.begin() + static_cast<std::ptrdiff_t>(begin);
+    end = static_cast<std::size_t>(std::upper_bound(first, components_.begin() + static_cast<std::ptrdiff_t>(end),
+                                                    k_decayed, [](double k, const WaveComponent& c) { return k < c.k; }) -
+                                   components_.begin());
+  }
+  end = (end + lanes - 1) / lanes * lanes;  // at most the band's end, or the padding after the last
+  const detail::WaveSums s = detail::SumComponents(all.Slice(begin, end), p.x(), p.y(), p.z(), t);
   const double r = Ramp(t);
   WaveExpansion e;
   e.origin = p;

@@ -46,6 +46,16 @@ ComponentArrays ComponentTable::View() const {
           c + 10 * n, n};
 }
 
+ComponentArrays ComponentArrays::Slice(std::size_t begin, std::size_t end) const {
+  ComponentArrays s = *this;
+  for (const double** column : {&s.a, &s.omega, &s.phase, &s.kx, &s.ky, &s.k, &s.cb, &s.sb, &s.bottom, &s.inv_c1,
+                                &s.inv_c2}) {
+    *column += begin;
+  }
+  s.size = end - begin;
+  return s;
+}
+
 WaveSums SumComponentsScalar(const ComponentArrays& c, double x, double y, double z, double t) {
   return SumComponentsWith<double, ScalarMath>(c, x, y, z, t);
 }

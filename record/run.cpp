@@ -446,6 +446,9 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& 
                        {"estimated_error", m.wave_model_error_m},
                        {"tolerance_m", m.wave_model_tolerance_m}};
     if (m.wave_method != "stations") j["wave_model"]["points"] = m.wave_points;
+    for (const auto& [stations, components] : m.wave_levels) {
+      j["wave_model"]["levels"].push_back({{"stations", stations}, {"components", components}});
+    }
   }
   if (!r.decay_error.empty()) j["decay_error"] = r.decay_error;
   if (m.autopilot) j["autopilot"] = AutopilotJson(m, log.analysed());

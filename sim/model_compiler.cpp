@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/Cholesky>
@@ -151,24 +152,66 @@ NaturalPeriods EstimateNaturalPeriods(const Mat6& M, const hydro::HydrostaticRep
   return n;
 }
 
-// The fewest wave stations whose estimated RMS model error is within 0.2 sigma of the sea (sigma its
-// standard deviation); one station per group at the most, with a warning when even that is not enough
-// (a sea whose shortest waves are short for the hull). Against evaluating every component at every
-// vertex, the RMS force error measured on the default SWATH was about a quarter of estimate / sigma:
-// 4 % at 0.17 (benchmark sea, 4 stations), 12 % at 0.54 (Tp 1.5 s chop on a catamaran).
+// The wave model whose estimated RMS error (in head) is within 0.2 sigma of the sea (sigma its standard
+// deviation): levels of detail of wave stations (ChooseStations), else a fallback with a warning (a sea
+// whose shortest waves are short even for one station per group). Against evaluating every component
+// at every vertex, the RMS force and moment errors measured on the default SWATH (Hs 0.1 m, 10 s runs,
+// bench/chop_bench.cpp): Tp 3 s on 4 stations 0.3 % and 1.3 %, Tp 2 s on 20 stations 0.6 % and 2.8 %,
+// Tp 1.5 s on 238 stations 0.3 % and 0.8 %.
 struct WaveModelChoice {
   std::shared_ptr<hydro::HullPressureIntegrator> pressure;
   std::string method;  // Model::wave_method
   double error = 0;    // estimated RMS error [m of head]
 };
 
-WaveModelChoice ChooseStations(const hydro::TriangleMesh& hull, const hydro::LinearWaveField& sea, double tolerance) {
-  WaveModelChoice c{nullptr, "stations", 0.0};
-  for (int stations = hydro::HullPressureIntegrator::kDefaultStations;; stations *= 2) {
-    c.pressure = std::make_shared<hydro::HullPressureIntegrator>(hull, stations);
-    c.error = hydro::RmsWaveModelError(sea.components(), c.pressure->StationRadius(), c.pressure->GroupRadius());
-    if (c.error <= tolerance || c.pressure->StationCount() >= c.pressure->GroupCount()) return c;
+// Levels of detail: 4, 16, 64 stations and one per group, the components (k ascending, in lanes of
+// four for the SIMD sums) each on the coarsest level that holds it. Starting with every lane on the
+// first level, the lane whose estimated error is largest moves one level finer (and every shorter lane
+// with it, so that each level carries one band) until the RMS estimate is within tolerance or the worst
+// lane is on the finest level. The estimate per component is a LevelError(level, k) on the hull at
+// rest, the water raised Hs / 2 around it.
+WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea, double tolerance) {
+  const std::vector<int> counts{4, 8, 16, 32, 64, 128, std::numeric_limits<int>::max()};
+  std::vector<hydro::WaveLevel> probe_levels;
+  for (int n : counts) probe_levels.push_back({n, 0, 0});
+  const hydro::HullPressureIntegrator probe(m.hull_B, probe_levels);
+  const auto& components = sea.components();
+  const std::size_t lanes = hydro::detail::ComponentArrays::kLanes;
+  const std::size_t lane_count = (components.size() + lanes - 1) / lanes, level_count = probe.LevelCount();
+  // error2[lane][level]: the lane's sum of (a e)^2 / 2.
+  std::vector<std::vector<double>> error2(lane_count, std::vector<double>(level_count, 0.0));
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    for (std::size_t l = 0; l < level_count; ++l) {
+      const double e = components[i].amplitude *
+                       probe.LevelError(l, components[i].k, m.equilibrium.pose, sea.MaxElevation(), sea.SignificantHeight() / 2);
+      error2[i / lanes][l] += 0.5 * e * e;
+    }
   }
+  std::vector<std::size_t> level(lane_count, 0);
+  const auto total = [&] {
+    double sum = 0;
+    for (std::size_t j = 0; j < lane_count; ++j) sum += error2[j][level[j]];
+    return std::sqrt(sum);
+  };
+  while (total() > tolerance) {
+    std::size_t worst = lane_count;
+    for (std::size_t j = 0; j < lane_count; ++j) {
+      if (level[j] + 1 < level_count && (worst == lane_count || error2[j][level[j]] > error2[worst][level[worst]])) worst = j;
+    }
+    if (worst == lane_count) break;
+    const std::size_t finer = level[worst] + 1;
+    for (std::size_t j = worst; j < lane_count; ++j) level[j] = std::max(level[j], finer);
+  }
+  std::vector<hydro::WaveLevel> levels;
+  for (std::size_t l = 0; l < level_count; ++l) {
+    const auto first = std::find(level.begin(), level.end(), l);
+    if (first == level.end()) continue;
+    const auto begin = static_cast<std::size_t>(first - level.begin());
+    std::size_t end = begin;
+    while (end < lane_count && level[end] == l) ++end;
+    levels.push_back({counts[l], begin * lanes, std::min(components.size(), end * lanes)});
+  }
+  return {std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, levels), "stations", total()};
 }
 
 // Seas short for the groups. On a mesh whose edges are short for the waves, sum the components at every
@@ -209,7 +252,7 @@ void ChooseWaveStations(Model& m) {
     return;
   }
   m.wave_model_tolerance_m = 0.2 * sea->SignificantHeight() / 4;
-  WaveModelChoice choice = ChooseStations(m.hull_B, *sea, m.wave_model_tolerance_m);
+  WaveModelChoice choice = ChooseStations(m, *sea, m.wave_model_tolerance_m);
   if (choice.error > m.wave_model_tolerance_m) {
     choice = ChooseFallback(m.hull_B, *sea, m.wave_model_tolerance_m);
     m.warnings.push_back(choice.method == "vertices"
@@ -223,6 +266,12 @@ void ChooseWaveStations(Model& m) {
   m.wave_method = choice.method;
   m.pressure = chosen;
   m.wave_stations = m.wave_method == "stations" ? static_cast<int>(chosen->StationCount()) : 0;
+  if (m.wave_method == "stations") {
+    for (std::size_t l = 0; l < chosen->LevelCount(); ++l) {
+      const hydro::WaveLevel level = chosen->Level(l);
+      m.wave_levels.push_back({level.stations, static_cast<int>(std::min(level.end, sea->components().size()) - level.begin)});
+    }
+  }
   m.wave_points = m.wave_method == "vertices"   ? static_cast<int>(chosen->VertexCount())
                   : m.wave_method == "clusters" ? static_cast<int>(chosen->ClusterCount())
                                                 : 0;
@@ -525,8 +574,8 @@ std::shared_ptr<const Model> Compile(const scenario::Scenario& s) {
   if (!problems.empty()) throw scenario::InputError(problems);
 
   PlaceAtCg(s.vessel, geometry, m);
+  CompileHydrostatics(s.vessel, m);  // the wave model's estimate takes the hull at rest
   CompileEnvironment(s, m);
-  CompileHydrostatics(s.vessel, m);
   CompileSampling(s, m);
   const std::vector<hydro::SlenderCylinder> wetted = WettedCylindersAtCg(geometry, m);
   CompileHydrodynamics(s, geometry, wetted, m);

@@ -99,5 +99,78 @@ TEST(HullPressure, ShortcutSkipsWhatTheWaterlineDoesNotTouch) {
   EXPECT_GT(stats.dry_groups + stats.dry_clusters, 0u);
 }
 
+// A field of constant elevation and a dynamic head of one quadratic in NED, q(x) = q0 + g . x +
+// x^T H x / 2: exactly what one station's expansion holds.
+class QuadraticHeadField final : public WaveField {
+ public:
+  QuadraticHeadField(double zeta, double q0, Vec3 g, Mat3 H) : zeta_(zeta), q0_(q0), g_(std::move(g)), H_(std::move(H)) {}
+  double Elevation(double, double, double) const override { return zeta_; }
+  double DynamicHead(const Vec3& p, double) const override { return q0_ + g_.dot(p) + 0.5 * p.dot(H_ * p); }
+  Vec3 Velocity(const Vec3&, double) const override { return Vec3::Zero(); }
+  WaveExpansion Expand(const Vec3& p, double t) const override {
+    WaveExpansion e;
+    e.origin = p;
+    e.elevation = zeta_;
+    e.head = DynamicHead(p, t);
+    e.head_gradient = g_ + H_ * p;
+    e.head_hessian = H_;
+    return e;
+  }
+  double MaxElevation() const override { return std::abs(zeta_); }
+
+ private:
+  double zeta_, q0_;
+  Vec3 g_;
+  Mat3 H_;
+};
+
+QuadraticHeadField SomeQuadraticHead(double zeta) {
+  Mat3 H;
+  H << 0.8, 0.3, -0.2, 0.3, -0.5, 0.4, -0.2, 0.4, 0.6;
+  return QuadraticHeadField(zeta, 0.05, Vec3(0.1, -0.3, 0.2), H);
+}
+
+// Where the field is one quadratic and the box is cut by the surface in a heeled pose, the stations
+// mode (closed forms over wet clusters, the clipped triangles' heads linear between corners) and the
+// reference (linear between corners everywhere) differ only by the interpolation over the wet facets,
+// O(l^2 H): 0.1 m facets, within 1 %.
+TEST(HullPressure, StationsIntegrateAQuadraticHeadCutByTheSurfaceAsTheReferenceDoes) {
+  const HullPressureIntegrator hull(MakeBox(Vec3(0.2, -0.1, 0.0), Vec3(0.8, 0.3, 0.2), 8), 4);
+  const QuadraticHeadField field = SomeQuadraticHead(0.0);
+  const Pose pose{RotationFromEuler(0.2, -0.1, 0.7), Vec3(0.3, -0.4, 0.02)};
+  PressureStats stats;
+  const Wrench w = hull.PressureWrench(pose, kRhoG, field, 0.0, &stats);
+  const Wrench ref = hull.PressureWrenchReference(pose, kRhoG, field, 0.0);
+  EXPECT_GT(stats.wet_groups + stats.wet_clusters, 0u);
+  EXPECT_GT(stats.clipped_triangles, 0u);
+  EXPECT_LT((w.force_B - ref.force_B).norm(), 0.01 * ref.force_B.norm());
+  EXPECT_LT((w.torque_B - ref.torque_B).norm(), 0.01 * ref.torque_B.norm());
+}
+
+// Wholly under water, the closed form is exact: by Gauss, over a closed wet surface -int h n dA =
+// -int_V grad h dV and -int h (r x n) dA = -int_V r x grad h dV; for the box of centre c, volume V and
+// sizes s, grad h = e_z + g + H r gives F = -rho g V (e_z + g + H c) and
+// M = -rho g (V c x (e_z + g) + int r x H r dV), int r_j r_l dV = V (c_j c_l + delta_jl s_j^2 / 12).
+TEST(HullPressure, StationsIntegrateAQuadraticHeadOverAWetBodyAsGaussSays) {
+  const Vec3 c(0.2, -0.1, 0.3), size(0.8, 0.3, 0.2);
+  const HullPressureIntegrator hull(MakeBox(c, size, 3), 4);
+  const QuadraticHeadField field = SomeQuadraticHead(10.0);
+  Mat3 H;
+  H << 0.8, 0.3, -0.2, 0.3, -0.5, 0.4, -0.2, 0.4, 0.6;
+  const Vec3 g(0.1, -0.3, 0.2);
+  const Wrench w = hull.PressureWrench(Pose{Mat3::Identity(), Vec3::Zero()}, kRhoG, field, 0.0);
+  const double V = size.prod();
+  const Mat3 J = V * (c * c.transpose() + Mat3(size.cwiseProduct(size).asDiagonal()) / 12);
+  const Vec3 grad = Vec3::UnitZ() + g;
+  Vec3 rHr = Vec3::Zero();  // int r x H r dV: e_ijk H_kl J_jl
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    for (int l = 0; l < 3; ++l) rHr[i] += H(k, l) * J(j, l) - H(j, l) * J(k, l);
+  }
+  const Vec3 force = -kRhoG * V * (grad + H * c), torque = -kRhoG * (V * c.cross(grad) + rHr);
+  EXPECT_LT((w.force_B - force).norm(), 1e-10 * force.norm());
+  EXPECT_LT((w.torque_B - torque).norm(), 1e-10 * torque.norm());
+}
+
 }  // namespace
 }  // namespace vesselsim::hydro

@@ -137,6 +137,38 @@ TEST(LinearWaves, ExpansionMatchesTheFieldToSecondOrder) {
   }
 }
 
+TEST(LinearWaves, BandsOfComponentsAddUpToTheWholeSeaAndDropOnlyWhatHasDecayed) {
+  // The components come sorted by wave number; expansions of the bands [0, 20) and [20, 64) add up to
+  // the whole. At 2 m a band drops the components with e^{-2 k} < 1 %: what it leaves out is
+  // within 1 % of their amplitudes, and in deep water a band whose depth kills all of it is empty.
+  const LinearWaveField sea(DrawSea(BenchmarkSea(2), INFINITY, kG), INFINITY, 0.0);
+  const auto& c = sea.components();
+  for (std::size_t i = 1; i < c.size(); ++i) EXPECT_LE(c[i - 1].k, c[i].k);
+  const Vec3 at(0.3, -0.2, 2.0);
+  const WaveExpansion all = sea.Expand(at, 7.1);
+  const WaveExpansion low = sea.ExpandBand(at, 7.1, {0, 20});
+  const WaveExpansion high = sea.ExpandBand(at, 7.1, {20, c.size()});
+  EXPECT_NEAR(low.head + high.head, all.head, 1e-12);
+  EXPECT_NEAR(low.elevation + high.elevation, all.elevation, 1e-12);
+  EXPECT_NEAR((low.head_hessian + high.head_hessian - all.head_hessian).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((low.velocity + high.velocity - all.velocity).norm(), 0.0, 1e-12);
+  const WaveExpansion culled = sea.ExpandBand(at, 7.1, {0, c.size(), 2.0});
+  double dropped = 0;
+  std::size_t kept = 0;
+  for (const auto& w : c) {
+    if (w.k * 2.0 > ComponentBand::kDecayExponent) {
+      dropped += w.amplitude * std::exp(-w.k * 2.0);
+    } else {
+      ++kept;
+    }
+  }
+  ASSERT_LT(kept, c.size());  // the test sea has components that decay there
+  EXPECT_LE(std::abs(culled.head - all.head), dropped + 1e-12);
+  EXPECT_LE(dropped, 0.01 * sea.MaxElevation());
+  const WaveExpansion none = sea.ExpandBand(at, 7.1, {c.size() - 4, c.size(), 50.0});
+  EXPECT_EQ(none.head, 0.0);
+}
+
 TEST(LinearWaves, RampStartsTheSeaSmoothly) {
   const LinearWaveField sea(DrawSea(BenchmarkSea(2), INFINITY, kG), INFINITY, 10.0);
   EXPECT_EQ(sea.Ramp(0.0), 0.0);

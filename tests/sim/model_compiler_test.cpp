@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
+#include <random>
 
 #include "support/scenario_fixtures.hpp"
 #include "vesselsim/sim/model.hpp"
@@ -98,27 +101,88 @@ TEST(ModelCompiler, ARunShorterThanTheWaveRampIsWarnedOf) {
   for (const auto& w : long_run->warnings) EXPECT_EQ(w.find("has not built up"), std::string::npos) << w;
 }
 
-TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
-  // The default SWATH (5 cm edges) in JONSWAP Hs 0.1 m: Tp 3 s holds on 4 stations; Tp 2 s is short for
-  // the stations but fine for the mesh (summed at the vertices, within a quarter of the tolerance);
-  // Tp 1 s is short even for the edges and falls to one expansion per cluster (README, bench/chop_bench).
-  const auto in_sea = [](double tp) {
-    const auto set = [](const std::string& key, const std::string& value) {
-      return scenario::Override{key, value, {"test", 0, 0, key}};
-    };
-    return Compile(scenario::LoadScenario(VESSELSIM_SOURCE_DIR "/scenarios/swath_jonswap.yaml",
-                                          {set("environment.waves.hs_m", "0.1"),
-                                           set("environment.waves.tp_s", std::to_string(tp))}));
+std::shared_ptr<const Model> SwathInChop(double tp, int components = 64) {
+  const auto set = [](const std::string& key, const std::string& value) {
+    return scenario::Override{key, value, {"test", 0, 0, key}};
   };
-  const auto swell = in_sea(3.0), chop = in_sea(2.0), short_chop = in_sea(1.0);
+  return Compile(scenario::LoadScenario(VESSELSIM_SOURCE_DIR "/scenarios/swath_jonswap.yaml",
+                                        {set("environment.waves.hs_m", "0.1"),
+                                         set("environment.waves.tp_s", std::to_string(tp)),
+                                         set("environment.waves.components", std::to_string(components))}));
+}
+
+TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
+  // The default SWATH (5 cm edges) in JONSWAP Hs 0.1 m: Tp 3 s holds on 4 stations; Tp 2 s needs finer
+  // levels for its shorter components, the longest still on 4 stations; Tp 1 s is short even for one
+  // station per group and falls to one expansion per cluster (README, bench/chop_bench).
+  const auto swell = SwathInChop(3.0), chop = SwathInChop(2.0), short_chop = SwathInChop(1.0);
   EXPECT_EQ(swell->wave_method, "stations");
   EXPECT_EQ(swell->wave_stations, 4);
+  ASSERT_EQ(swell->wave_levels.size(), 1u);
+  EXPECT_EQ(swell->wave_levels[0], std::make_pair(4, 64));
   EXPECT_LE(swell->wave_model_error_m, swell->wave_model_tolerance_m);
-  EXPECT_EQ(chop->wave_method, "vertices");
-  EXPECT_EQ(static_cast<std::size_t>(chop->wave_points), chop->pressure->VertexCount());
-  EXPECT_LE(chop->wave_model_error_m, 0.25 * chop->wave_model_tolerance_m);
+  EXPECT_EQ(chop->wave_method, "stations");
+  ASSERT_GE(chop->wave_levels.size(), 2u);
+  EXPECT_EQ(chop->wave_levels[0].first, 4);
+  int carried = 0;
+  for (std::size_t l = 0; l < chop->wave_levels.size(); ++l) {
+    carried += chop->wave_levels[l].second;
+    if (l > 0) {
+      EXPECT_GT(chop->wave_levels[l].first, chop->wave_levels[l - 1].first);
+    }
+  }
+  EXPECT_EQ(carried, 64);
+  EXPECT_LE(chop->wave_model_error_m, chop->wave_model_tolerance_m);
   EXPECT_EQ(short_chop->wave_method, "clusters");
   EXPECT_EQ(static_cast<std::size_t>(short_chop->wave_points), short_chop->pressure->ClusterCount());
+}
+
+TEST(ModelCompiler, TheChosenWaveModelHoldsTheExactEvaluationOverARangeOfSeas) {
+  // The pressure wrench of the chosen model against the exact per-vertex evaluation
+  // (PressureWrenchReference) at 20 states around the boat's rest: heave +-3 cm, roll and pitch +-5 deg,
+  // any heading, times after the ramp. RMS of the difference over RMS of the exact wrench's
+  // fluctuation. Measured on this sample (and over 10 s runs by bench/chop_bench.cpp):
+  //   Tp 1.5 s 64 components: force 0.3 %, moment 0.8 %; Tp 2 s: 0.6 %, 2.5 %;
+  //   Tp 3 s: 0.3 %, 1.3 %; Tp 3 s 256 components: 0.5 %, 1.7 %.
+  // Bounds: force 2 % (issue 13), moment 4 % (the estimate is of head, and the moment weighs the
+  // hull's ends, farthest from their stations).
+  for (const auto& [tp, components] : std::vector<std::pair<double, int>>{{1.5, 64}, {2.0, 64}, {3.0, 64}, {3.0, 256}}) {
+    const auto m = SwathInChop(tp, components);
+    ASSERT_EQ(m->wave_method, "stations") << tp;
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<hydro::Wrench> fast, exact;
+    for (int i = 0; i < 20; ++i) {
+      const hydro::Pose& rest = m->equilibrium.pose;
+      const double deg = std::numbers::pi / 180;
+      const hydro::Pose pose{hydro::RotationFromEuler(5 * deg * u(rng), 5 * deg * u(rng), std::numbers::pi * u(rng)),
+                             rest.p_NB_N + hydro::Vec3(2 * u(rng), 2 * u(rng), 0.03 * u(rng))};
+      const double t = 20 + 50 * (u(rng) + 1);
+      fast.push_back(m->pressure->PressureWrench(pose, m->rho * m->g, *m->waves, t));
+      exact.push_back(m->pressure->PressureWrenchReference(pose, m->rho * m->g, *m->waves, t));
+    }
+    hydro::Vec3 mean_f = hydro::Vec3::Zero(), mean_m = hydro::Vec3::Zero();
+    for (const auto& w : exact) {
+      mean_f += w.force_B / 20.0;
+      mean_m += w.torque_B / 20.0;
+    }
+    double df = 0, dm = 0, vf = 0, vm = 0;
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      df += (fast[i].force_B - exact[i].force_B).squaredNorm();
+      dm += (fast[i].torque_B - exact[i].torque_B).squaredNorm();
+      vf += (exact[i].force_B - mean_f).squaredNorm();
+      vm += (exact[i].torque_B - mean_m).squaredNorm();
+    }
+    const double force_error = std::sqrt(df / vf), moment_error = std::sqrt(dm / vm);
+    EXPECT_LT(force_error, 0.02) << "Tp " << tp << " s, " << components << " components";
+    EXPECT_LT(moment_error, 0.04) << "Tp " << tp << " s, " << components << " components";
+    RecordProperty("tp_" + std::to_string(static_cast<int>(10 * tp)) + "_" + std::to_string(components),
+                   std::to_string(force_error) + " " + std::to_string(moment_error));
+    if (std::getenv("VESSELSIM_PRINT_TABLES")) {
+      std::printf("Tp %.1f s, %d components: %d stations, force error %.4f, moment error %.4f\n", tp, components,
+                  m->wave_stations, force_error, moment_error);
+    }
+  }
 }
 
 TEST(ModelCompiler, MeshFileHullMatchesTheParametricBox) {

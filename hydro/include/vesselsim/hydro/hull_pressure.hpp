@@ -18,19 +18,26 @@
 // nothing, and in the clusters the waterline crosses only the triangles it crosses are clipped.
 //   Calm water: d = h = w . r + p_z with w the world down axis in body coordinates, exactly linear
 //   everywhere: the result equals clipping every triangle, to round-off.
-//   Waves: at a few stations on the hull the wave field is expanded to second order (WaveExpansion);
-//   each group of clusters takes d and h linearised about its own centre from its station's
-//   expansion. Evaluating the wave components at S stations instead of at every wet vertex is what
-//   makes irregular seas affordable; the error is bounded by the expansion's third-order remainder,
-//   sum a k^3 R^3 / 6 (R the station radius), plus the linearisation within a group,
-//   sum a k^2 r^2 / 2 (r the group radius): see MaxWaveModelError().
-//   Seas too short for that, two fallbacks, whichever the error estimate favours (ChooseWaveStations):
-//   on a mesh fine for the waves (river chop on a small hull), the components are summed exactly at
-//   every vertex of every cluster a crest can reach (by SIMD, LinearWaveField::Heads) and every such
-//   triangle is clipped and integrated: the reference's own evaluation, whose only error is the mesh's
-//   linear interpolation of the head between vertices, sum a (k l)^2 / 8 (l the edge); on a coarse mesh,
-//   the field expanded about every cluster's centre, sum a (k r)^2 / 2 (r the cluster radius).
+//   Waves: the wave field is expanded to second order (WaveExpansion) at stations on the hull, in levels
+//   of detail: each level is a set of stations (4, 16, 64, ... up to one per group) and carries a band
+//   of the components, the longer waves on fewer stations; a component is summed only where it has not
+//   decayed (e^{-kz}, ComponentBand). Each station's expansion becomes a quadratic in body coordinates,
+//   and a group of clusters adds those of its stations, one per level, into one quadratic depth
+//   d = z + zeta and head h = z + q. A wholly wet group or cluster integrates the quadratic head in
+//   closed form from its third moments (T = int r_a r_b n dA, U = int r_a r_b (r x n) dA, see
+//   SecondSums); only the triangles of the clusters the waterline cuts are clipped, with d and h at
+//   their corners. The error is the expansions' third-order remainder, a (k R)^3 / 6 per component at
+//   distance R from its station (LevelError), which is what makes irregular seas affordable: S stations
+//   instead of every wet vertex, and short waves only on the levels fine enough for them.
+//   Seas too short even for one station per group, two fallbacks (sim/ ChooseFallback): on a mesh fine
+//   for the waves, the components are summed exactly at every vertex of every cluster a crest can
+//   reach (by SIMD, LinearWaveField::Heads) and every such triangle is clipped and integrated: the
+//   reference's own evaluation, whose only error is the mesh's linear interpolation of the head between
+//   vertices, sum a (k l)^2 / 8 (l the edge); on a coarse mesh, the field linearised about every
+//   cluster's centre, sum a (k r)^2 / 2 (r the cluster radius).
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -55,28 +62,53 @@ struct PressureStats {
   Vec3 water_acceleration_N = Vec3::Zero();
 };
 
+// One level of detail of the wave model: `stations` expansions carrying the components [begin, end)
+// (in the wave field's order of increasing wave number; both ends on SIMD lane boundaries, see
+// ComponentBand).
+struct WaveLevel {
+  int stations = 0;  // at most one per group
+  std::size_t begin = 0, end = static_cast<std::size_t>(-1);
+};
+
 // Built once from a hull mesh in body coordinates (origin at the centre of gravity); immutable and
 // cheap to share. Copyable.
 class HullPressureIntegrator {
  public:
   static constexpr int kTrianglesPerCluster = 4;  // chosen by bench/decay_run_bench.cpp
-  static constexpr int kClustersPerGroup = 8;   // bench/wave_run_bench.cpp: waves' group linearisation
+  static constexpr int kClustersPerGroup = 8;   // at most: groups are the leaves of a k-d tree (SortTriangles)
   static constexpr int kDefaultStations = 4;  // wave expansions per step (bench/wave_run_bench.cpp)
   static constexpr int kPerVertex = 0;   // `stations` value: sum the field at every reachable vertex
   static constexpr int kPerCluster = -1; // `stations` value: expand about every cluster instead
 
-  // `stations`: how many points the wave field is expanded about; as many as there are groups makes
-  // every group its own station (see ChooseWaveStations in sim/). kPerVertex and kPerCluster keep
-  // kDefaultStations stations only for the mean water motion (PressureStats).
+  // `stations`: one level of that many stations carrying every component; as many as there are groups
+  // makes every group its own station. kPerVertex and kPerCluster keep a level of kDefaultStations
+  // stations only for its radius (they expand none, so their damping sees still water).
   // In per-cluster mode, groups wholly deeper than `deep_group_depth` [m] (where the short waves have
   // died away) still take one expansion about their centre.
   explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations,
                                   double deep_group_depth = 1e300);
+  // Levels of detail, coarsest first (see sim/ ChooseStations).
+  HullPressureIntegrator(const TriangleMesh& mesh_B, const std::vector<WaveLevel>& levels);
 
+  // f(r) = c0 + c1 x + c2 y + c3 z + c4 x^2 + c5 y^2 + c6 z^2 + c7 x y + c8 x z + c9 y z in body
+  // coordinates about the origin: monomials that the depth and the head share at every corner.
+  struct QuadraticField {
+    std::array<double, 10> c{};
+    // From value, gradient and Hessian at the origin.
+    static QuadraticField From(double value, const Vec3& gradient, const Mat3& hessian);
+    QuadraticField& operator+=(const QuadraticField& o);
+    double At(const Vec3& r) const;
+  };
+  // One station's expansion of its level's components as body-frame quadratics: elevation zeta and
+  // dynamic head q.
+  struct StationModel {
+    QuadraticField elevation, head;
+  };
   // The wave expansions of one evaluation, kept by the caller so that a step allocates nothing.
   // Copyable; one per thread that evaluates.
   struct Scratch {
-    std::vector<WaveExpansion> expansion;
+    std::vector<WaveExpansion> expansion;  // per-cluster mode
+    std::vector<StationModel> models;  // stations mode: every level's stations
     // Per-vertex mode: the clusters a crest can reach, each vertex's slot in the point arrays (-1: not
     // needed this step; left all -1 after each call), the points in NED and the field there.
     std::vector<std::size_t> reached;
@@ -93,11 +125,19 @@ class HullPressureIntegrator {
   Wrench PressureWrenchReference(const Pose& pose, double rho_g, const WaveField& waves, double t) const;
 
   std::size_t TriangleCount() const { return triangles_.size(); }
-  // Area-weighted mean distance from a station to the corners of the groups it serves, and from a
-  // group's centre to its corners [m]: the R and r of the error estimate.
+  // Area-weighted mean distance from a station of the first level to the corners of the groups it
+  // serves, and from a group's centre to its corners [m]: the R and r of the fallbacks' estimates.
   double StationRadius() const { return station_radius_; }
   double GroupRadius() const { return group_radius_; }
-  std::size_t StationCount() const { return stations_.size(); }
+  // Stations over all levels.
+  std::size_t StationCount() const;
+  std::size_t LevelCount() const { return levels_.size(); }
+  WaveLevel Level(std::size_t level) const;
+  // The relative error of a component of wave number k [rad/m] carried by `level`: the area-weighted
+  // mean over the groups a crest can reach at `rest` (the highest crest `reach` above the mean level)
+  // of min(2, (k R)^3 / 6) e^{-k D}, R the distance from the group's station to its far corner, D the
+  // depth of its top below the mean level less `lift` (how far the sea raises the water around it).
+  double LevelError(std::size_t level, double k, const Pose& rest, double reach, double lift) const;
   bool PerVertex() const { return per_vertex_; }
   bool PerCluster() const { return per_cluster_; }
   std::size_t ClusterCount() const { return clusters_.size(); }
@@ -128,7 +168,24 @@ class HullPressureIntegrator {
     Vec3 centre = Vec3::Zero();       // [m]
     Vec3 half = Vec3::Zero();         // [m] half sizes
     WetSums sums;
-    int station = 0;                  // level 1: the wave station that serves it
+  };
+  // What waves add to a wholly wet set for a quadratic head: per pair ab of (xx, yy, zz, xy, xz, yz),
+  // T_ab = int r_a r_b n dA [m^4] and U_ab = int r_a r_b (r x n) dA [m^5].
+  struct SecondSums {
+    std::array<Vec3, 6> T, U;
+    SecondSums() {
+      T.fill(Vec3::Zero());
+      U.fill(Vec3::Zero());
+    }
+    SecondSums& operator+=(const SecondSums& o);
+  };
+  // One level of detail: its stations, what each serves, its band of components.
+  struct DetailLevel {
+    std::vector<Vec3> stations;       // [m] body frame
+    std::vector<double> radius;       // [m] per station: the distance to the farthest corner it serves
+    std::vector<int> group_station;   // per group
+    std::size_t begin = 0, end = static_cast<std::size_t>(-1);
+    std::size_t offset = 0;           // its first station in Scratch::models
   };
   // f(r) = value + gradient . r in body coordinates.
   struct LinearField {
@@ -136,15 +193,20 @@ class HullPressureIntegrator {
     double value = 0;
     double At(const Vec3& r) const { return gradient.dot(r) + value; }
   };
-  // The constructor's stages: the triangles in Morton order (neighbours next to each other), clusters
-  // and groups of them with their closed-form sums, the wave stations by k-means over the groups, and
-  // the radii of the error estimate.
-  void SortTriangles(const TriangleMesh& mesh_B);
+  // The constructor's stages: the triangles ordered by a k-d tree so that clusters and groups are
+  // compact boxes, their closed-form sums (and third moments for waves), each level's stations by
+  // k-means over the groups, the radii of the fallbacks' estimates, and the runs of groups sharing
+  // their stations.
+  // The triangles in runs of at most kTrianglesPerCluster (ends in cluster_ends), in groups of at most
+  // kClustersPerGroup x kTrianglesPerCluster triangles (ends in group_ends, counted in clusters).
+  void SortTriangles(const TriangleMesh& mesh_B, std::vector<std::size_t>& cluster_ends,
+                     std::vector<std::size_t>& group_ends);
   static Cluster MakeCluster(std::size_t begin, std::size_t end, const Vec3& box_lo, const Vec3& box_hi,
                              const WetSums& sums);
-  void BuildClusters();
-  void BuildGroups();
-  void PlaceStations(int stations);
+  void BuildClusters(const std::vector<std::size_t>& ends);
+  void BuildGroups(const std::vector<std::size_t>& ends);
+  void BuildSecondSums();
+  DetailLevel PlaceStations(int stations) const;
   void MeasureRadii();
   // Adds 3 F and 12 M (per unit rho g) of one triangle with vertex depths d and heads h; kHeadIsDepth
   // when h = d (calm water).
@@ -160,15 +222,23 @@ class HullPressureIntegrator {
   template <bool kCalm, class FieldsAt>
   void IntegrateGroup(const Cluster& g, const FieldsAt& fields_at, Wrench& sum, WetSums& calm_wet,
                       PressureStats& stats) const;
+  // The same for a quadratic head, and the classification of a box against a quadratic depth.
+  static void AddWet(const WetSums& sums, const SecondSums& second, const QuadraticField& head, Wrench& sum);
+  // `curvature`: |c4| ... |c9| of the depth, shared by a group's boxes.
+  static int Classify(const Cluster& c, const QuadraticField& depth, const std::array<double, 6>& curvature);
   // PressureWrench's stages, each adding 3 F and 12 M to `sum`: calm water (one exact field), and waves
   // (the field expanded at the stations, or about every cluster in per-cluster mode).
   void IntegrateCalm(const Pose& pose, Wrench& sum, PressureStats& stats) const;
   void IntegrateInWaves(const Pose& pose, const WaveField& waves, double t, Scratch& scratch, Wrench& sum,
                         PressureStats& stats) const;
-  // Expands the field about every station a wave (up to `reach` above the mean level) can reach; the
-  // mean water motion over the wet ones.
-  void ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach,
-                        std::vector<WaveExpansion>& expansion, PressureStats& stats) const;
+  // Expands the field about every station of every level a wave (up to `reach` above the mean level)
+  // can reach, into body-frame quadratics in `models`; the mean water motion over the wet ones.
+  void ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach, std::vector<StationModel>& models,
+                        PressureStats& stats) const;
+  // The groups of one run in the stations mode, from their stations' quadratics.
+  struct StationRun;
+  void IntegrateRunInWaves(const StationRun& run, const Pose& pose, double reach, const std::vector<StationModel>& models,
+                           Wrench& sum, PressureStats& stats) const;
   void IntegrateGroupPerCluster(const Cluster& g, const Pose& pose, const WaveField& waves, double t, double reach,
                                 Wrench& sum, PressureStats& stats) const;
   void IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach, Scratch& scratch,
@@ -184,7 +254,22 @@ class HullPressureIntegrator {
   std::vector<std::array<std::size_t, 3>> corners_;
   std::vector<Cluster> clusters_;  // level 0
   std::vector<Cluster> groups_;    // level 1
-  std::vector<Vec3> stations_;     // [m] body frame
+  std::vector<SecondSums> cluster_second_, group_second_;  // beside clusters_ and groups_
+  // Per cluster, its distinct corners (from cluster_corner_begin_[c] in cluster_corners_) and each of
+  // its triangles' corners as indices among them: a cut cluster evaluates its quadratics once a corner.
+  std::vector<std::size_t> cluster_corner_begin_;
+  std::vector<Vec3> cluster_corners_;
+  std::vector<std::array<std::uint8_t, 3>> triangle_corner_;  // beside triangles_
+  void BuildClusterCorners();
+  std::vector<DetailLevel> levels_;
+  // Groups that have the same station on every level share one quadratic depth and head, and their
+  // wholly wet parts are summed before one closed-form integration.
+  struct StationRun {
+    std::vector<std::size_t> models;  // per level, the index in Scratch::models
+    std::vector<std::size_t> groups;
+  };
+  std::vector<StationRun> runs_;
+  void BuildRuns();
   double station_radius_ = 0, group_radius_ = 0, cluster_radius_ = 0, edge_length_ = 0;
   bool per_vertex_ = false;   // waves: the field is summed at every vertex a crest can reach
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre

@@ -66,10 +66,12 @@ class LinearWaveField final : public WaveField {
   double DynamicHead(const Vec3& p_N, double t) const override;
   Vec3 Velocity(const Vec3& p_N, double t) const override;
   WaveExpansion Expand(const Vec3& p_N, double t) const override;
+  WaveExpansion ExpandBand(const Vec3& p_N, double t, const ComponentBand& band) const override;
   void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
              double* q) const override;
   double MaxElevation() const override { return max_elevation_; }
 
+  // In order of increasing wave number (the constructor sorts them): the order of ComponentBand.
   const std::vector<WaveComponent>& components() const { return components_; }
   // The components as the SIMD sums take them (wave_sums.hpp).
   const detail::ComponentTable& table() const { return table_; }

@@ -30,6 +30,16 @@ struct WaveExpansion {
   double HeadAt(const Vec3& p_N, Vec3* gradient = nullptr) const;
 };
 
+// Which of a field's components an expansion sums: those with index in [begin, end) in order of
+// increasing wave number, and of them only the ones not yet decayed to 1 % of their amplitude
+// (e^{-k depth} >= 0.01) at `depth` [m] below the mean level, the shallowest depth the expansion serves
+// (hull_pressure.hpp's levels of detail). The default is every component.
+struct ComponentBand {
+  static constexpr double kDecayExponent = 4.605170185988091;  // ln 100
+  std::size_t begin = 0, end = static_cast<std::size_t>(-1);
+  double depth = -1e300;
+};
+
 // Implementations are immutable after construction and safe to share. Not copyable through the
 // interface; concrete fields are values.
 class WaveField {
@@ -47,6 +57,8 @@ class WaveField {
   virtual Vec3 Velocity(const Vec3& p_N, double t) const = 0;
   // The Taylor model about p.
   virtual WaveExpansion Expand(const Vec3& p_N, double t) const = 0;
+  // The same, of a band of the components alone; by default (a field without components) of all.
+  virtual WaveExpansion ExpandBand(const Vec3& p_N, double t, const ComponentBand&) const { return Expand(p_N, t); }
   // zeta at (x_j, y_j) and q at (x_j, y_j, z_j) for n NED points at once: by default point by point
   // through Elevation and DynamicHead; a field of many components does it faster.
   virtual void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,

@@ -20,6 +20,9 @@ struct ComponentArrays {
   static constexpr std::size_t kLanes = 4;
   const double *a, *omega, *phase, *kx, *ky, *k, *cb, *sb, *bottom, *inv_c1, *inv_c2;
   std::size_t size;  // a multiple of kLanes
+
+  // Components [begin, end) alone: both multiples of kLanes (end may be the padded size).
+  ComponentArrays Slice(std::size_t begin, std::size_t end) const;
 };
 
 // Owns the columns a ComponentArrays points into; built once per wave field, copyable.

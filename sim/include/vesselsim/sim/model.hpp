@@ -161,6 +161,8 @@ struct Model {
   // those a crest can reach), and its estimated RMS error in pressure head against the exact field.
   std::string wave_method = "stations";
   int wave_stations = 0, wave_points = 0;
+  // Stations mode: its levels of detail, coarsest first, as (stations, components carried).
+  std::vector<std::pair<int, int>> wave_levels;
   double wave_model_error_m = 0, wave_model_tolerance_m = 0;
   RunConfig run;                       // the run driver's part (record/)
 };
