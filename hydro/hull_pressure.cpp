@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <tuple>
 
 #include "vesselsim/base/check.hpp"
 #include "vesselsim/hydro/linear_waves.hpp"
@@ -266,11 +267,20 @@ void HullPressureIntegrator::BuildClusterCorners() {
   cluster_corner_begin_.push_back(cluster_corners_.size());
 }
 
+void HullPressureIntegrator::SetBands(const std::vector<std::pair<std::size_t, std::size_t>>& bands) {
+  VESSELSIM_CHECK(bands.size() == levels_.size(), "a band for every level of wave stations");
+  for (std::size_t l = 0; l < levels_.size(); ++l) std::tie(levels_[l].begin, levels_[l].end) = bands[l];
+  BuildRuns();
+}
+
 void HullPressureIntegrator::BuildRuns() {
+  runs_.clear();
   std::map<std::vector<std::size_t>, std::size_t> run_of;
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     std::vector<std::size_t> models;
-    for (const DetailLevel& level : levels_) models.push_back(level.offset + static_cast<std::size_t>(level.group_station[g]));
+    for (const DetailLevel& level : levels_) {
+      if (level.begin < level.end) models.push_back(level.offset + static_cast<std::size_t>(level.group_station[g]));
+    }
     const auto [it, added] = run_of.try_emplace(models, runs_.size());
     if (added) runs_.push_back({models, {}});
     runs_[it->second].groups.push_back(g);
@@ -506,10 +516,11 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
 
 void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach,
                                               std::vector<StationModel>& models, PressureStats& stats) const {
-  models.resize(StationCount());
+  models.resize(levels_.back().offset + levels_.back().stations.size());
   const Mat3& R = pose.R_NB;
   const Eigen::Matrix<double, 2, 3> horizontal = R.topRows<2>();
   for (const DetailLevel& level : levels_) {
+    if (level.begin >= level.end) continue;  // a level left out (SetBands)
     Vec3 velocity = Vec3::Zero(), acceleration = Vec3::Zero();
     int wet_stations = 0;
     for (std::size_t s = 0; s < level.stations.size(); ++s) {
@@ -550,7 +561,8 @@ HullPressureIntegrator::QuadraticField HullPressureIntegrator::QuadraticField::F
            0.5 * hessian(2, 2), hessian(0, 1), hessian(0, 2), hessian(1, 2)}};
 }
 
-HullPressureIntegrator::QuadraticField& HullPressureIntegrator::QuadraticField::operator+=(const QuadraticField& o) {
+[[gnu::always_inline]] inline HullPressureIntegrator::QuadraticField& HullPressureIntegrator::QuadraticField::operator+=(
+    const QuadraticField& o) {
   for (std::size_t i = 0; i < c.size(); ++i) c[i] += o.c[i];
   return *this;
 }
@@ -567,8 +579,6 @@ double Evaluate(const std::array<double, 10>& c, const std::array<double, 9>& m)
   return f;
 }
 }  // namespace
-
-double HullPressureIntegrator::QuadraticField::At(const Vec3& r) const { return Evaluate(c, Monomials(r)); }
 
 HullPressureIntegrator::SecondSums& HullPressureIntegrator::SecondSums::operator+=(const SecondSums& o) {
   for (std::size_t p = 0; p < 6; ++p) {
@@ -817,7 +827,9 @@ Wrench HullPressureIntegrator::PressureWrenchReference(const Pose& pose, double 
 }
 
 std::size_t HullPressureIntegrator::StationCount() const {
-  return levels_.back().offset + levels_.back().stations.size();
+  std::size_t count = 0;
+  for (const DetailLevel& level : levels_) count += level.begin < level.end ? level.stations.size() : 0;
+  return count;
 }
 
 WaveLevel HullPressureIntegrator::Level(std::size_t level) const {

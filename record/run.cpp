@@ -446,6 +446,9 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& 
                        {"estimated_error", m.wave_model_error_m},
                        {"tolerance_m", m.wave_model_tolerance_m}};
     if (m.wave_method != "stations") j["wave_model"]["points"] = m.wave_points;
+    // Measured when the scenario was compiled (sim/model_compiler.cpp): against the exact evaluation.
+    j["wave_model"]["force_error"] = m.wave_measured_error.force;
+    j["wave_model"]["moment_error"] = m.wave_measured_error.moment;
     for (const auto& [stations, components] : m.wave_levels) {
       j["wave_model"]["levels"].push_back({{"stations", stations}, {"components", components}});
     }

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <random>
 #include <sstream>
 
 #include <Eigen/Cholesky>
@@ -152,48 +153,99 @@ NaturalPeriods EstimateNaturalPeriods(const Mat6& M, const hydro::HydrostaticRep
   return n;
 }
 
-// The wave model whose estimated RMS error (in head) is within 0.2 sigma of the sea (sigma its standard
-// deviation): levels of detail of wave stations (ChooseStations), else a fallback with a warning (a sea
-// whose shortest waves are short even for one station per group). Against evaluating every component
-// at every vertex, the RMS force and moment errors measured on the default SWATH (Hs 0.1 m, 10 s runs,
-// bench/chop_bench.cpp): Tp 3 s on 4 stations 0.3 % and 1.3 %, Tp 2 s on 20 stations 0.6 % and 2.8 %,
-// Tp 1.5 s on 238 stations 0.3 % and 0.8 %.
+// The error the chosen wave model makes, measured when the scenario is compiled and reported in
+// summary.json: on 16 states around the boat's rest (heave within Hs / 2, roll and pitch within 5 deg,
+// any heading, any time after the ramp), the RMS difference of its pressure force and moment from the
+// exact evaluation at every vertex, each over the RMS fluctuation of the waves' part of the exact one
+// (less the calm-water wrench at the same pose): the error relative to the wave forcing itself.
+// bench/chop_bench.cpp divides instead by the whole wrench's fluctuation over 10 s runs, which the
+// boat's own motion adds to, so its figures are smaller.
+constexpr int kWaveErrorStates = 16;
+
+struct WaveErrorSample {
+  hydro::Pose pose;
+  double t = 0;
+  hydro::Wrench exact;
+  hydro::Wrench waves;  // exact less the calm water's
+};
+
+std::vector<WaveErrorSample> SampleWaveStates(const Model& m, const hydro::LinearWaveField& sea, double ramp) {
+  // The exact evaluation by the per-vertex mode: the reference's own sums, by SIMD (hull_pressure.hpp).
+  const hydro::HullPressureIntegrator exact(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<WaveErrorSample> samples;
+  for (int i = 0; i < kWaveErrorStates; ++i) {
+    const double deg = base::kPi / 180;
+    WaveErrorSample s;
+    s.pose.R_NB = hydro::RotationFromEuler(5 * deg * u(rng), 5 * deg * u(rng), base::kPi * u(rng));
+    s.pose.p_NB_N = m.equilibrium.pose.p_NB_N + Vec3(2 * u(rng), 2 * u(rng), 0.5 * sea.SignificantHeight() * u(rng));
+    s.t = ramp + 50 * (u(rng) + 1);
+    s.exact = exact.PressureWrench(s.pose, m.rho * m.g, sea, s.t);
+    const hydro::Wrench calm = exact.PressureWrench(s.pose, m.rho * m.g, hydro::CalmWater{}, s.t);
+    s.waves.force_B = s.exact.force_B - calm.force_B;
+    s.waves.torque_B = s.exact.torque_B - calm.torque_B;
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+WaveModelError MeasureWaveError(const hydro::HullPressureIntegrator& pressure, const Model& m,
+                                const hydro::LinearWaveField& sea, const std::vector<WaveErrorSample>& samples) {
+  Vec3 mean_f = Vec3::Zero(), mean_m = Vec3::Zero();
+  for (const auto& s : samples) {
+    mean_f += s.waves.force_B / static_cast<double>(samples.size());
+    mean_m += s.waves.torque_B / static_cast<double>(samples.size());
+  }
+  double df = 0, dm = 0, vf = 0, vm = 0;
+  hydro::HullPressureIntegrator::Scratch scratch;
+  for (const auto& s : samples) {
+    const hydro::Wrench w = pressure.PressureWrench(s.pose, m.rho * m.g, sea, s.t, nullptr, &scratch);
+    df += (w.force_B - s.exact.force_B).squaredNorm();
+    dm += (w.torque_B - s.exact.torque_B).squaredNorm();
+    vf += (s.waves.force_B - mean_f).squaredNorm();
+    vm += (s.waves.torque_B - mean_m).squaredNorm();
+  }
+  return {vf > 0 ? std::sqrt(df / vf) : 0.0, vm > 0 ? std::sqrt(dm / vm) : 0.0};
+}
+
 struct WaveModelChoice {
   std::shared_ptr<hydro::HullPressureIntegrator> pressure;
   std::string method;  // Model::wave_method
   double error = 0;    // estimated RMS error [m of head]
+  WaveModelError measured;
 };
 
-// Levels of detail: 4, 16, 64 stations and one per group, the components (k ascending, in lanes of
+// Levels of detail: 4, 8, ... 128 stations and one per group, the components (k ascending, in lanes of
 // four for the SIMD sums) each on the coarsest level that holds it. Starting with every lane on the
 // first level, the lane whose estimated error is largest moves one level finer (and every shorter lane
 // with it, so that each level carries one band) until the RMS estimate is within tolerance or the worst
-// lane is on the finest level. The estimate per component is a LevelError(level, k) on the hull at
-// rest, the water raised Hs / 2 around it.
+// lane is on the finest level. The estimate per component is LevelError(level, k) on the hull at rest,
+// the water raised Hs / 2 around it.
 WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea, double tolerance) {
   const std::vector<int> counts{4, 8, 16, 32, 64, 128, std::numeric_limits<int>::max()};
-  std::vector<hydro::WaveLevel> probe_levels;
-  for (int n : counts) probe_levels.push_back({n, 0, 0});
-  const hydro::HullPressureIntegrator probe(m.hull_B, probe_levels);
+  std::vector<hydro::WaveLevel> empty_levels;
+  for (int n : counts) empty_levels.push_back({n, 0, 0});
+  auto pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, empty_levels);
   const auto& components = sea.components();
   const std::size_t lanes = hydro::detail::ComponentArrays::kLanes;
-  const std::size_t lane_count = (components.size() + lanes - 1) / lanes, level_count = probe.LevelCount();
+  const std::size_t lane_count = (components.size() + lanes - 1) / lanes, level_count = pressure->LevelCount();
   // error2[lane][level]: the lane's sum of (a e)^2 / 2.
   std::vector<std::vector<double>> error2(lane_count, std::vector<double>(level_count, 0.0));
   for (std::size_t i = 0; i < components.size(); ++i) {
     for (std::size_t l = 0; l < level_count; ++l) {
-      const double e = components[i].amplitude *
-                       probe.LevelError(l, components[i].k, m.equilibrium.pose, sea.MaxElevation(), sea.SignificantHeight() / 2);
+      const double e = components[i].amplitude * pressure->LevelError(l, components[i].k, m.equilibrium.pose,
+                                                                       sea.MaxElevation(), sea.SignificantHeight() / 2);
       error2[i / lanes][l] += 0.5 * e * e;
     }
   }
   std::vector<std::size_t> level(lane_count, 0);
-  const auto total = [&] {
+  const auto estimate = [&] {
     double sum = 0;
     for (std::size_t j = 0; j < lane_count; ++j) sum += error2[j][level[j]];
     return std::sqrt(sum);
   };
-  while (total() > tolerance) {
+  while (estimate() > tolerance) {
     std::size_t worst = lane_count;
     for (std::size_t j = 0; j < lane_count; ++j) {
       if (level[j] + 1 < level_count && (worst == lane_count || error2[j][level[j]] > error2[worst][level[worst]])) worst = j;
@@ -202,16 +254,14 @@ WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea
     const std::size_t finer = level[worst] + 1;
     for (std::size_t j = worst; j < lane_count; ++j) level[j] = std::max(level[j], finer);
   }
-  std::vector<hydro::WaveLevel> levels;
-  for (std::size_t l = 0; l < level_count; ++l) {
-    const auto first = std::find(level.begin(), level.end(), l);
-    if (first == level.end()) continue;
-    const auto begin = static_cast<std::size_t>(first - level.begin());
-    std::size_t end = begin;
-    while (end < lane_count && level[end] == l) ++end;
-    levels.push_back({counts[l], begin * lanes, std::min(components.size(), end * lanes)});
+  std::vector<std::pair<std::size_t, std::size_t>> bands(level_count, {0, 0});
+  for (std::size_t j = 0; j < lane_count; ++j) {
+    auto& band = bands[level[j]];
+    if (band.first == band.second) band.first = j * lanes;
+    band.second = std::min(components.size(), (j + 1) * lanes);
   }
-  return {std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, levels), "stations", total()};
+  pressure->SetBands(bands);
+  return {pressure, "stations", estimate(), {}};
 }
 
 // Seas short for the groups. On a mesh whose edges are short for the waves, sum the components at every
@@ -223,7 +273,7 @@ WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea
 WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::LinearWaveField& sea, double tolerance) {
   auto per_vertex = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerVertex);
   const double vertex_error = hydro::RmsWaveModelError(sea.components(), 0.0, per_vertex->EdgeLength() / 2);
-  if (vertex_error <= 0.25 * tolerance) return {per_vertex, "vertices", vertex_error};
+  if (vertex_error <= 0.25 * tolerance) return {per_vertex, "vertices", vertex_error, {}};
   // A coarse mesh: the field expanded about every cluster's centre (exact to first order there). Below
   // some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one expansion:
   // the shallowest depth where the group linearisation's RMS error is within tolerance. (The groups
@@ -242,10 +292,10 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   while (deep < 100 && deep_error(deep) > tolerance) deep += 0.01;
   auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
   const double error = std::max(hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius()), deep_error(deep));
-  return {per_cluster, "clusters", error};
+  return {per_cluster, "clusters", error, {}};
 }
 
-void ChooseWaveStations(Model& m) {
+void ChooseWaveStations(Model& m, double ramp) {
   const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m.waves.get());
   if (!sea) {  // a wave field without components to estimate from: the default stations
     m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);
@@ -262,27 +312,29 @@ void ChooseWaveStations(Model& m) {
                                    std::to_string(choice.pressure->ClusterCount()) + " points a step): slower");
   }
   const auto& chosen = choice.pressure;
-  const double error = choice.error;
   m.wave_method = choice.method;
   m.pressure = chosen;
   m.wave_stations = m.wave_method == "stations" ? static_cast<int>(chosen->StationCount()) : 0;
   if (m.wave_method == "stations") {
     for (std::size_t l = 0; l < chosen->LevelCount(); ++l) {
       const hydro::WaveLevel level = chosen->Level(l);
-      m.wave_levels.push_back({level.stations, static_cast<int>(std::min(level.end, sea->components().size()) - level.begin)});
+      if (level.begin < level.end) m.wave_levels.push_back({level.stations, static_cast<int>(level.end - level.begin)});
     }
   }
   m.wave_points = m.wave_method == "vertices"   ? static_cast<int>(chosen->VertexCount())
                   : m.wave_method == "clusters" ? static_cast<int>(chosen->ClusterCount())
                                                 : 0;
-  m.wave_model_error_m = error;
-  if (error > m.wave_model_tolerance_m) {
+  m.wave_model_error_m = choice.error;
+  m.wave_measured_error = MeasureWaveError(*chosen, m, *sea, SampleWaveStates(m, *sea, ramp));
+  if (choice.error > m.wave_model_tolerance_m) {
     double k_max = 0;
     for (const auto& c : sea->components()) k_max = std::max(k_max, c.k);
     m.warnings.push_back("the sea's shortest waves (" + scenario::FormatNumber(2 * base::kPi / k_max, 3) +
-                         " m) are short for the hull mesh: estimated RMS error " + scenario::FormatNumber(error, 3) +
+                         " m) are short for the hull mesh: estimated RMS error " + scenario::FormatNumber(choice.error, 3) +
                          " m of pressure head, above the tolerance of " + scenario::FormatNumber(m.wave_model_tolerance_m, 3) +
-                         " m; narrow waves.band or refine the hull mesh");
+                         " m (force and moment measured " + scenario::FormatNumber(100 * m.wave_measured_error.force, 2) +
+                         " % and " + scenario::FormatNumber(100 * m.wave_measured_error.moment, 2) +
+                         " % off the exact evaluation); narrow waves.band or refine the hull mesh");
   }
 }
 
@@ -450,7 +502,7 @@ void CompileEnvironment(const scenario::Scenario& s, Model& m) {
   if (m.waves->IsCalm()) {
     m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);
   } else {
-    ChooseWaveStations(m);
+    ChooseWaveStations(m, s.environment.waves.ramp);
   }
   const scenario::CurrentSpec& current = s.environment.current;
   m.current_N = Vec3(current.speed * std::cos(current.direction), current.speed * std::sin(current.direction), 0.0);

@@ -164,6 +164,32 @@ TEST(RunCommand, SummaryListsEveryOtherFileWithItsSizeAndSha256) {
 }
 
 // A second run into a folder that a live run holds is refused, before it simulates anything.
+TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
+  // Issue 13's contract: method, stations, estimated_error; with the levels of detail and the errors
+  // measured against the exact evaluation when the scenario was compiled. Tp 2 s chop on the SWATH:
+  // two levels, the longer half of the components on 4 stations (tests/sim/model_compiler_test.cpp).
+  const fs::path out = TempDir("wave_model") / "out";
+  const CliResult r = RunBinary({"run", testing::SourcePath("scenarios/swath_jonswap.yaml"), "-o", out.string(), "-q",
+                                 "--duration", "2", "--no-plots", "--set", "environment.waves.hs_m=0.1", "--set",
+                                 "environment.waves.tp_s=2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json w = ReadJson(out / "summary.json")["wave_model"];
+  EXPECT_EQ(w["method"], "stations");
+  int stations = 0, components = 0;
+  for (const auto& level : w["levels"]) {
+    stations += level["stations"].get<int>();
+    components += level["components"].get<int>();
+  }
+  EXPECT_EQ(w["stations"].get<int>(), stations);
+  EXPECT_EQ(components, 64);
+  EXPECT_EQ(w["levels"][0]["stations"], 4);
+  EXPECT_LE(w["estimated_error"].get<double>(), w["tolerance_m"].get<double>());
+  for (const char* key : {"force_error", "moment_error"}) {
+    EXPECT_GT(w[key].get<double>(), 0.0) << key;
+    EXPECT_LT(w[key].get<double>(), 0.1) << key;
+  }
+}
+
 TEST(RunCommand, ASecondRunIntoAFolderALiveRunHoldsIsRefused) {
   const fs::path dir = TempDir("locked");
   const std::string scenario = LongScenario(dir);

@@ -97,7 +97,11 @@ class HullPressureIntegrator {
     // From value, gradient and Hessian at the origin.
     static QuadraticField From(double value, const Vec3& gradient, const Mat3& hessian);
     QuadraticField& operator+=(const QuadraticField& o);
-    double At(const Vec3& r) const;
+    double At(const Vec3& r) const {
+      const double x = r.x(), y = r.y(), z = r.z();
+      return c[0] + c[1] * x + c[2] * y + c[3] * z + c[4] * x * x + c[5] * y * y + c[6] * z * z + c[7] * x * y +
+             c[8] * x * z + c[9] * y * z;
+    }
   };
   // One station's expansion of its level's components as body-frame quadratics: elevation zeta and
   // dynamic head q.
@@ -129,8 +133,11 @@ class HullPressureIntegrator {
   // serves, and from a group's centre to its corners [m]: the R and r of the fallbacks' estimates.
   double StationRadius() const { return station_radius_; }
   double GroupRadius() const { return group_radius_; }
-  // Stations over all levels.
+  // Stations over the levels that carry components.
   std::size_t StationCount() const;
+  // The components each level carries, [begin, end) per level (an empty band leaves the level out):
+  // for the wave model's choice, which tries bands on one integrator (sim/ ChooseStations).
+  void SetBands(const std::vector<std::pair<std::size_t, std::size_t>>& bands);
   std::size_t LevelCount() const { return levels_.size(); }
   WaveLevel Level(std::size_t level) const;
   // The relative error of a component of wave number k [rad/m] carried by `level`: the area-weighted

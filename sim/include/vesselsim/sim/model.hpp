@@ -83,6 +83,11 @@ struct RunConfig {
 
 // Copyable; the large parts are shared and immutable. Holds no scenario: everything the step and the
 // reports read is compiled into typed members (DESIGN.md, one run as data, step 2).
+// How far a wave model's pressure force and moment are from the exact evaluation (fractions).
+struct WaveModelError {
+  double force = 0, moment = 0;
+};
+
 struct Model {
   hydro::TriangleMesh hull_B;          // [m] hull surface, body frame (origin at the CG)
   double hull_radius = 0;              // [m] largest distance of a hull vertex from the CG
@@ -163,6 +168,9 @@ struct Model {
   int wave_stations = 0, wave_points = 0;
   // Stations mode: its levels of detail, coarsest first, as (stations, components carried).
   std::vector<std::pair<int, int>> wave_levels;
+  // The model's pressure force and moment against the exact evaluation, measured when compiled (RMS
+  // of the difference over RMS of the exact one's fluctuation, on states around rest).
+  WaveModelError wave_measured_error;
   double wave_model_error_m = 0, wave_model_tolerance_m = 0;
   RunConfig run;                       // the run driver's part (record/)
 };
