@@ -26,5 +26,5 @@ target_link_libraries(vesselsim_bench_firmware PRIVATE vesselsim_record benchmar
 target_compile_definitions(vesselsim_bench_firmware PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(vesselsim_bench_chop chop_bench.cpp)
-target_link_libraries(vesselsim_bench_chop PRIVATE vesselsim_sim benchmark::benchmark vesselsim_warnings)
+target_link_libraries(vesselsim_bench_chop PRIVATE vesselsim_sim vesselsim_render benchmark::benchmark vesselsim_warnings)
 target_compile_definitions(vesselsim_bench_chop PRIVATE VESSELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
