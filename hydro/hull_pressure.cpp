@@ -22,7 +22,7 @@ namespace {
 void Bisect(std::vector<std::size_t>& order, std::size_t begin, std::size_t end, std::size_t unit,
             const std::vector<Vec3>& centroid, std::vector<std::size_t>& ends) {
   if (end - begin <= unit) {
-    ends.push_back(end);
+    if (end > begin) ends.push_back(end);
     return;
   }
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
