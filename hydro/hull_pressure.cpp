@@ -39,7 +39,7 @@ void Bisect(std::vector<std::size_t>& order, std::size_t begin, std::size_t end,
     split = first + static_cast<std::ptrdiff_t>((end - begin) / 2);
     std::nth_element(first, split, last, [&](std::size_t a, std::size_t b) {
       const double ka = centroid[a][axis], kb = centroid[b][axis];
-      return ka < kb || (ka == kb && a < b);  // ties by index: the same order on every platform
+      return ka < kb || (ka == kb && a < b);  // ties by index: the same halves on every platform
     });
   }
   const auto mid = static_cast<std::size_t>(split - order.begin());
@@ -166,7 +166,7 @@ HullPressureIntegrator::Cluster HullPressureIntegrator::MakeCluster(std::size_t 
   return c;
 }
 
-// Level 0: runs of kTrianglesPerCluster triangles.
+// Level 0: the k-d leaves of at most kTrianglesPerCluster triangles.
 void HullPressureIntegrator::BuildClusters(const std::vector<std::size_t>& ends) {
   std::size_t begin = 0;
   for (std::size_t end : ends) {
@@ -191,7 +191,7 @@ void HullPressureIntegrator::BuildClusters(const std::vector<std::size_t>& ends)
   }
 }
 
-// Level 1: runs of kClustersPerGroup clusters.
+// Level 1: the k-d leaves of at most kTrianglesPerCluster x kClustersPerGroup triangles, as runs of clusters.
 void HullPressureIntegrator::BuildGroups(const std::vector<std::size_t>& ends) {
   std::size_t begin = 0;
   for (std::size_t end : ends) {
@@ -298,7 +298,7 @@ HullPressureIntegrator::DetailLevel HullPressureIntegrator::PlaceStations(int st
   } else {
     level.group_station = Partition(group_centres, stations, level.stations);
   }
-  level.radius.assign(level.stations.size(), 0.0);
+  level.radius.assign(level.stations.size(), -1.0);  // -1: a k-means centre left without groups
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     const auto s = static_cast<std::size_t>(level.group_station[g]);
     level.radius[s] = std::max(level.radius[s], (groups_[g].centre - level.stations[s]).norm() + groups_[g].half.norm());
@@ -527,7 +527,7 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
       StationModel& model = models[level.offset + s];
       const Vec3 at = R * level.stations[s] + pose.p_NB_N;
       // A station farther above the mean level than any wave can reach serves only dry groups.
-      if (at.z() + reach + level.radius[s] < 0) continue;
+      if (level.radius[s] < 0 || at.z() + reach + level.radius[s] < 0) continue;
       const WaveExpansion e = waves.ExpandBand(at, t, ComponentBand{level.begin, level.end, at.z() - level.radius[s]});
       ++stats.wave_expansions;
       // The expansion about `at` as quadratics in body coordinates r, at NED point R r + p:

@@ -190,6 +190,11 @@ WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const Compone
   const std::size_t lanes = detail::ComponentArrays::kLanes, n = components_.size();
   const std::size_t begin = std::min(band.begin, n);
   std::size_t end = std::min(band.end, n);
+  if (begin >= end) {  // no components: a still field (every member zero)
+    WaveExpansion none;
+    none.origin = p;
+    return none;
+  }
   VESSELSIM_CHECK(begin % lanes == 0 && (end == n || end % lanes == 0) && begin <= end,
                   "a component band starts and ends on SIMD lane boundaries");
   if (band.depth > 0) {

@@ -218,14 +218,18 @@ struct WaveModelChoice {
 
 // Levels of detail: 4, 8, ... 128 stations and one per group, the components (k ascending, in lanes of
 // four for the SIMD sums) each on the coarsest level that holds it. Starting with every lane on the
-// first level, the lane whose estimated error is largest moves one level finer (and every shorter lane
-// with it, so that each level carries one band) until the RMS estimate is within tolerance or the worst
-// lane is on the finest level. The estimate per component is LevelError(level, k) on the hull at rest,
+// first level, the lane whose estimated error is largest among those not yet on the finest level moves
+// one level finer (and every shorter lane with it, so that each level carries one band) until the RMS
+// estimate is within tolerance or every lane is on the finest level. The estimate per component is LevelError(level, k) on the hull at rest,
 // the water raised Hs / 2 around it.
 WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea, double tolerance) {
-  const std::vector<int> counts{4, 8, 16, 32, 64, 128, std::numeric_limits<int>::max()};
+  // Counts up to one station per group (a coarse mesh has fewer than 128 groups).
+  const int groups = static_cast<int>(hydro::HullPressureIntegrator(m.hull_B, hydro::HullPressureIntegrator::kPerCluster).GroupCount());
   std::vector<hydro::WaveLevel> empty_levels;
-  for (int n : counts) empty_levels.push_back({n, 0, 0});
+  for (int n : {4, 8, 16, 32, 64, 128}) {
+    if (n < groups) empty_levels.push_back({n, 0, 0});
+  }
+  empty_levels.push_back({groups, 0, 0});
   auto pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, empty_levels);
   const auto& components = sea.components();
   const std::size_t lanes = hydro::detail::ComponentArrays::kLanes;

@@ -163,7 +163,6 @@ TEST(RunCommand, SummaryListsEveryOtherFileWithItsSizeAndSha256) {
   for (const std::string& left : EntriesStartingWith(dir, ".out.")) EXPECT_EQ(left, ".out.lock");
 }
 
-// A second run into a folder that a live run holds is refused, before it simulates anything.
 TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
   // Issue 13's contract: method, stations, estimated_error; with the levels of detail and the errors
   // measured against the exact evaluation when the scenario was compiled. Tp 2 s chop on the SWATH:
@@ -190,6 +189,7 @@ TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
   }
 }
 
+// A second run into a folder that a live run holds is refused, before it simulates anything.
 TEST(RunCommand, ASecondRunIntoAFolderALiveRunHoldsIsRefused) {
   const fs::path dir = TempDir("locked");
   const std::string scenario = LongScenario(dir);

@@ -124,11 +124,14 @@ class QuadraticHeadField final : public WaveField {
   Mat3 H_;
 };
 
-QuadraticHeadField SomeQuadraticHead(double zeta) {
+Mat3 SomeHessian() {
   Mat3 H;
   H << 0.8, 0.3, -0.2, 0.3, -0.5, 0.4, -0.2, 0.4, 0.6;
-  return QuadraticHeadField(zeta, 0.05, Vec3(0.1, -0.3, 0.2), H);
+  return H;
 }
+const Vec3 kSomeGradient(0.1, -0.3, 0.2);
+
+QuadraticHeadField SomeQuadraticHead(double zeta) { return QuadraticHeadField(zeta, 0.05, kSomeGradient, SomeHessian()); }
 
 // Where the field is one quadratic and the box is cut by the surface in a heeled pose, the stations
 // mode (closed forms over wet clusters, the clipped triangles' heads linear between corners) and the
@@ -155,9 +158,8 @@ TEST(HullPressure, StationsIntegrateAQuadraticHeadOverAWetBodyAsGaussSays) {
   const Vec3 c(0.2, -0.1, 0.3), size(0.8, 0.3, 0.2);
   const HullPressureIntegrator hull(MakeBox(c, size, 3), 4);
   const QuadraticHeadField field = SomeQuadraticHead(10.0);
-  Mat3 H;
-  H << 0.8, 0.3, -0.2, 0.3, -0.5, 0.4, -0.2, 0.4, 0.6;
-  const Vec3 g(0.1, -0.3, 0.2);
+  const Mat3 H = SomeHessian();
+  const Vec3& g = kSomeGradient;
   const Wrench w = hull.PressureWrench(Pose{Mat3::Identity(), Vec3::Zero()}, kRhoG, field, 0.0);
   const double V = size.prod();
   const Mat3 J = V * (c * c.transpose() + Mat3(size.cwiseProduct(size).asDiagonal()) / 12);

@@ -19,7 +19,7 @@
 //   Calm water: d = h = w . r + p_z with w the world down axis in body coordinates, exactly linear
 //   everywhere: the result equals clipping every triangle, to round-off.
 //   Waves: the wave field is expanded to second order (WaveExpansion) at stations on the hull, in levels
-//   of detail: each level is a set of stations (4, 16, 64, ... up to one per group) and carries a band
+//   of detail: each level is a set of stations (4, 8, 16, ... 128, or one per group) and carries a band
 //   of the components, the longer waves on fewer stations; a component is summed only where it has not
 //   decayed (e^{-kz}, ComponentBand). Each station's expansion becomes a quadratic in body coordinates,
 //   and a group of clusters adds those of its stations, one per level, into one quadratic depth
@@ -70,12 +70,13 @@ struct WaveLevel {
   std::size_t begin = 0, end = static_cast<std::size_t>(-1);
 };
 
-// Built once from a hull mesh in body coordinates (origin at the centre of gravity); immutable and
-// cheap to share. Copyable.
+// Built once from a hull mesh in body coordinates (origin at the centre of gravity); immutable once its
+// bands are set (SetBands) and cheap to share. Copyable.
 class HullPressureIntegrator {
  public:
   static constexpr int kTrianglesPerCluster = 4;  // chosen by bench/decay_run_bench.cpp
-  static constexpr int kClustersPerGroup = 8;   // at most: groups are the leaves of a k-d tree (SortTriangles)
+  // A group holds at most kTrianglesPerCluster x kClustersPerGroup triangles (a k-d leaf, SortTriangles).
+  static constexpr int kClustersPerGroup = 8;
   static constexpr int kDefaultStations = 4;  // wave expansions per step (bench/wave_run_bench.cpp)
   static constexpr int kPerVertex = 0;   // `stations` value: sum the field at every reachable vertex
   static constexpr int kPerCluster = -1; // `stations` value: expand about every cluster instead
@@ -111,7 +112,6 @@ class HullPressureIntegrator {
   // The wave expansions of one evaluation, kept by the caller so that a step allocates nothing.
   // Copyable; one per thread that evaluates.
   struct Scratch {
-    std::vector<WaveExpansion> expansion;  // per-cluster mode
     std::vector<StationModel> models;  // stations mode: every level's stations
     // Per-vertex mode: the clusters a crest can reach, each vertex's slot in the point arrays (-1: not
     // needed this step; left all -1 after each call), the points in NED and the field there.
@@ -224,7 +224,7 @@ class HullPressureIntegrator {
   static int Classify(const Cluster& c, const LinearField& depth);
   // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
   static void AddWet(const WetSums& sums, const LinearField& head, Wrench& sum);
-  // Integrates one group; fields_at(centre_B, station) gives the linear depth and head about a point.
+  // Integrates one group; fields_at(centre_B) gives the linear depth and head about a point.
   // In calm water (one exact field for all) wholly wet parts go into calm_wet, for one AddWet at the end.
   template <bool kCalm, class FieldsAt>
   void IntegrateGroup(const Cluster& g, const FieldsAt& fields_at, Wrench& sum, WetSums& calm_wet,

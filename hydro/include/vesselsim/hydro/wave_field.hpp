@@ -33,7 +33,8 @@ struct WaveExpansion {
 // Which of a field's components an expansion sums: those with index in [begin, end) in order of
 // increasing wave number, and of them only the ones not yet decayed to 1 % of their amplitude
 // (e^{-k depth} >= 0.01) at `depth` [m] below the mean level, the shallowest depth the expansion serves
-// (hull_pressure.hpp's levels of detail). The default is every component.
+// (hull_pressure.hpp's levels of detail; in finite depth cosh decays up to twice slower, so up to 2 %).
+// The default is every component.
 struct ComponentBand {
   static constexpr double kDecayExponent = 4.605170185988091;  // ln 100
   std::size_t begin = 0, end = static_cast<std::size_t>(-1);

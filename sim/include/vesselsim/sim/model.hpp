@@ -81,13 +81,13 @@ struct RunConfig {
   std::optional<std::array<double, 2>> nomoto_first_order;  // K [rad/s per N m], T [s] of the vessel
 };
 
-// Copyable; the large parts are shared and immutable. Holds no scenario: everything the step and the
-// reports read is compiled into typed members (DESIGN.md, one run as data, step 2).
 // How far a wave model's pressure force and moment are from the exact evaluation (fractions).
 struct WaveModelError {
   double force = 0, moment = 0;
 };
 
+// Copyable; the large parts are shared and immutable. Holds no scenario: everything the step and the
+// reports read is compiled into typed members (DESIGN.md, one run as data, step 2).
 struct Model {
   hydro::TriangleMesh hull_B;          // [m] hull surface, body frame (origin at the CG)
   double hull_radius = 0;              // [m] largest distance of a hull vertex from the CG
