@@ -346,6 +346,10 @@ HullPressureIntegrator::WetSums& HullPressureIntegrator::WetSums::operator+=(con
   return *this;
 }
 
+bool HullPressureIntegrator::OutOfReach(const Cluster& c, const Pose& pose, double reach) {
+  return (pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0;
+}
+
 int HullPressureIntegrator::Classify(const Cluster& c, const LinearField& depth) {
   const double centre_depth = depth.At(c.centre);
   const double extent = depth.gradient.cwiseAbs().dot(c.half);  // half the box's range of depth
@@ -502,7 +506,7 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
   if (per_cluster_) {
     for (const Cluster& g : groups_) {
       // Cheap cull before any wave model: the box cannot reach the highest crest.
-      if ((pose.R_NB * g.centre + pose.p_NB_N).z() + g.half.norm() + reach <= 0) {
+      if (OutOfReach(g, pose, reach)) {
         ++stats.dry_groups;
         continue;
       }
@@ -632,15 +636,10 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
   for (std::size_t i = 0; i < 6; ++i) curvature[i] = std::abs(depth.c[i + 4]);
   WetSums wet;
   SecondSums wet_second;
-  bool any_wet = false;
   for (std::size_t gi : run.groups) {
     const Cluster& g = groups_[gi];
-    // Cheap cull before any wave model: the box cannot reach the highest crest.
-    if ((pose.R_NB * g.centre + pose.p_NB_N).z() + g.half.norm() + reach <= 0) {
-      ++stats.dry_groups;
-      continue;
-    }
-    const int group_state = Classify(g, depth, curvature);
+    // The cheap cull (the box cannot reach the highest crest) before the quadratic's bound.
+    const int group_state = OutOfReach(g, pose, reach) ? -1 : Classify(g, depth, curvature);
     if (group_state < 0) {
       ++stats.dry_groups;
       continue;
@@ -649,7 +648,6 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
       ++stats.wet_groups;
       wet += g.sums;
       wet_second += group_second_[gi];
-      any_wet = true;
       continue;
     }
     for (std::size_t ci = g.begin; ci < g.end; ++ci) {
@@ -663,7 +661,6 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
         ++stats.wet_clusters;
         wet += c.sums;
         wet_second += cluster_second_[ci];
-        any_wet = true;
         continue;
       }
       ++stats.clipped_clusters;
@@ -682,25 +679,22 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
       stats.clipped_triangles += c.end - c.begin;
     }
   }
-  if (any_wet) AddWet(wet, wet_second, head, sum);
+  AddWet(wet, wet_second, head, sum);  // nothing wet: zero sums add nothing
 }
 
 void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach,
                                                 Scratch& scratch, Wrench& sum, PressureStats& stats) const {
   // The clusters a crest can reach, and their vertices, each to be evaluated once.
-  const auto out_of_reach = [&](const Cluster& c) {
-    return (pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0;
-  };
   scratch.reached.clear();
   scratch.vertex.clear();
   scratch.slot.resize(vertices_B_.size(), -1);  // all -1 between calls: reset below, slot by slot
   for (const Cluster& g : groups_) {
-    if (out_of_reach(g)) {
+    if (OutOfReach(g, pose, reach)) {
       ++stats.dry_groups;
       continue;
     }
     for (std::size_t ci = g.begin; ci < g.end; ++ci) {
-      if (out_of_reach(clusters_[ci])) {
+      if (OutOfReach(clusters_[ci], pose, reach)) {
         ++stats.dry_clusters;
         continue;
       }
@@ -763,7 +757,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Po
   }
   for (std::size_t ci = g.begin; ci < g.end; ++ci) {
     const Cluster& c = clusters_[ci];
-    if ((pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0) {
+    if (OutOfReach(c, pose, reach)) {
       ++stats.dry_clusters;
       continue;
     }

@@ -220,6 +220,8 @@ class HullPressureIntegrator {
   template <bool kHeadIsDepth>
   static void AddTriangle(const Triangle& tri, const std::array<double, 3>& d, const std::array<double, 3>& h,
                           Wrench& sum);
+  // True when the box lies wholly above the highest crest, `reach` above the mean level.
+  static bool OutOfReach(const Cluster& c, const Pose& pose, double reach);
   // -1 wholly dry, +1 wholly wet, 0 cut, for a box against the depth field.
   static int Classify(const Cluster& c, const LinearField& depth);
   // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
