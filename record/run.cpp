@@ -449,6 +449,11 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& 
     // Measured when the scenario was compiled (sim/model_compiler.cpp): against the exact evaluation.
     j["wave_model"]["force_error"] = m.wave_measured_error.force;
     j["wave_model"]["moment_error"] = m.wave_measured_error.moment;
+    if (m.wave_method == "stations") {  // what the levels were chosen on (sim/model_compiler.cpp)
+      j["wave_model"]["estimated_force_error"] = m.wave_estimated_error.force;
+      j["wave_model"]["estimated_moment_error"] = m.wave_estimated_error.moment;
+      j["wave_model"]["wrench_tolerance"] = m.wave_wrench_tolerance;
+    }
     for (const auto& [stations, components] : m.wave_levels) {
       j["wave_model"]["levels"].push_back({{"stations", stations}, {"components", components}});
     }

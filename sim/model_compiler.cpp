@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <limits>
 #include <random>
@@ -213,59 +214,193 @@ struct WaveModelChoice {
   std::shared_ptr<hydro::HullPressureIntegrator> pressure;
   std::string method;  // Model::wave_method
   double error = 0;    // estimated RMS error [m of head]
-  WaveModelError measured;
+  WaveModelError estimated;  // stations mode: the estimated force and moment errors (fractions)
+  bool within = false;       // every estimate within its tolerance
 };
 
-// Levels of detail: 4, 8, ... 128 stations and one per group, the components (k ascending, in lanes of
-// four for the SIMD sums) each on the coarsest level that holds it. Starting with every lane on the
-// first level, the lane whose estimated error is largest among those not yet on the finest level moves
-// one level finer (and every shorter lane with it, so that each level carries one band) until the RMS
-// estimate is within tolerance or every lane is on the finest level. The estimate per component is LevelError(level, k) on the hull at rest,
-// the water raised Hs / 2 around it.
+// The relative wrench error the stations mode may make, estimated on the hull at rest (below), against
+// the 2 % that issue 13 asks of the run.
+constexpr double kWrenchTolerance = 0.02;
+
+// The errors of each level of detail per lane of four components (k ascending), each a fraction squared
+// of its tolerance, so that a choice of one level per lane is within every tolerance when each of the
+// three sums over the lanes is at most 1.
+struct LevelErrors {
+  std::vector<std::vector<double>> force, moment, head;  // [lane][level]
+};
+
+// The wrench errors are measured one component at a time, which the linear waves allow: alone, at two
+// times a quarter period apart (the real and imaginary parts of its response) and at two headings (the
+// boat at rest and turned 90 deg), its waves' exact force and moment on the hull (less the calm
+// water's), and the difference of each level's from it. Components of other frequencies do not
+// correlate over a run, so the squares add: the force error over the waves' force, RMS for RMS, is
+// sqrt(sum of the squared differences / sum of the squared forces), and so for the moment. The head
+// error is the sum of the components' (a LevelError)^2 / 2 over the tolerance in head, for the water
+// the sea raises the hull into, which the boat at rest does not see.
+LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Model& m, const hydro::LinearWaveField& sea,
+                               double head_tolerance) {
+  const auto& components = sea.components();
+  const std::size_t lanes = hydro::detail::ComponentArrays::kLanes;
+  const std::size_t lane_count = (components.size() + lanes - 1) / lanes, level_count = pressure.LevelCount();
+  LevelErrors e;
+  e.force.assign(lane_count, std::vector<double>(level_count, 0.0));
+  e.moment = e.head = e.force;
+  const hydro::HullPressureIntegrator exact(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
+  std::vector<hydro::Pose> poses(2, m.equilibrium.pose);
+  poses[1].R_NB = hydro::RotationFromEuler(0, 0, base::kPi / 2) * poses[1].R_NB;
+  const double rho_g = m.rho * m.g;
+  std::vector<hydro::Wrench> calm;
+  for (const auto& pose : poses) calm.push_back(exact.PressureWrench(pose, rho_g, hydro::CalmWater{}, 0.0));
+  // exact_waves[component][pose x time]
+  std::deque<hydro::LinearWaveField> alone;  // not movable
+  std::vector<std::array<hydro::Wrench, 4>> exact_waves(components.size());
+  double force2 = 0, moment2 = 0;
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    alone.emplace_back(std::vector<hydro::WaveComponent>{components[i]}, sea.depth(), 0.0);
+    for (std::size_t s = 0; s < 4; ++s) {
+      const double t = s % 2 == 0 ? 0.0 : base::kPi / 2 / components[i].omega;
+      hydro::Wrench& w = exact_waves[i][s];
+      w = exact.PressureWrench(poses[s / 2], rho_g, alone[i], t);
+      force2 += (w.force_B - calm[s / 2].force_B).squaredNorm();
+      moment2 += (w.torque_B - calm[s / 2].torque_B).squaredNorm();
+    }
+  }
+  // The exact evaluation interpolates the head linearly between vertices, off by about (k l)^2 / 8 (l
+  // the mean edge of the triangles a crest can reach at rest): where that is above 5 % the mesh is
+  // coarse for the lane, the difference is as much the reference's as the model's (the quadratic heads
+  // integrate closer to the truth than the interpolation, see ChooseFallback), and the head estimate
+  // alone judges the lane.
+  double edge = 0, edge_area = 0;
+  for (const auto& tri : m.hull_B.triangles) {
+    std::array<Vec3, 3> r;
+    double top = -std::numeric_limits<double>::infinity();
+    for (int c = 0; c < 3; ++c) {
+      r[c] = m.hull_B.vertices[static_cast<std::size_t>(tri[c])];
+      top = std::max(top, (m.equilibrium.pose.R_NB * r[c] + m.equilibrium.pose.p_NB_N).z());
+    }
+    if (top + sea.MaxElevation() <= 0) continue;
+    const double a = (r[1] - r[0]).cross(r[2] - r[0]).norm() / 2;
+    edge += a * ((r[1] - r[0]).norm() + (r[2] - r[1]).norm() + (r[0] - r[2]).norm()) / 3;
+    edge_area += a;
+  }
+  edge = edge_area > 0 ? edge / edge_area : 0.0;
+  const auto reference_holds = [&](std::size_t i) {
+    const double kl = components[std::min(components.size() - 1, (i / lanes + 1) * lanes - 1)].k * edge;
+    return kl * kl / 8 <= 0.05;
+  };
+  const double wrench2 = kWrenchTolerance * kWrenchTolerance, head2 = head_tolerance * head_tolerance;
+  hydro::HullPressureIntegrator::Scratch scratch;
+  std::vector<std::pair<std::size_t, std::size_t>> bands(level_count);
+  for (std::size_t l = 0; l < level_count; ++l) {
+    std::fill(bands.begin(), bands.end(), std::pair<std::size_t, std::size_t>{0, 0});
+    bands[l] = {0, 1};  // the level alone carries the one component of each field `alone`
+    pressure.SetBands(bands);
+    for (std::size_t i = 0; i < components.size(); ++i) {
+      for (std::size_t s = 0; s < 4; ++s) {
+        const double t = s % 2 == 0 ? 0.0 : base::kPi / 2 / components[i].omega;
+        if (!reference_holds(i)) break;
+        const hydro::Wrench w = pressure.PressureWrench(poses[s / 2], rho_g, alone[i], t, nullptr, &scratch);
+        e.force[i / lanes][l] += (w.force_B - exact_waves[i][s].force_B).squaredNorm() / (force2 * wrench2);
+        e.moment[i / lanes][l] += (w.torque_B - exact_waves[i][s].torque_B).squaredNorm() / (moment2 * wrench2);
+      }
+      const double h = components[i].amplitude * pressure.LevelError(l, components[i].k, m.equilibrium.pose,
+                                                                      sea.MaxElevation(), sea.SignificantHeight() / 2);
+      e.head[i / lanes][l] += 0.5 * h * h / head2;
+    }
+  }
+  return e;
+}
+
+// The cheapest choice of a level per lane within every tolerance, the levels non-decreasing with k so
+// that each level carries one band. The cost of a choice is what a step evaluates: for each lane its
+// level's stations, and for each level in use kStationOverhead lanes' worth per station (its
+// quadratics, its runs of groups). Minimising cost + lambda (sum of the three normalised errors) over
+// the non-decreasing choices is a shortest path through (lane, level), solved lane by lane; lambda is
+// bisected for the cheapest choice whose largest error sum is at most 1. Empty when no choice is
+// within tolerance, not even every lane on its most exact level.
+std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<int>& stations) {
+  constexpr double kStationOverhead = 2;
+  const std::size_t lanes = e.force.size(), levels = stations.size();
+  const auto error = [&](std::size_t j, std::size_t l) { return e.force[j][l] + e.moment[j][l] + e.head[j][l]; };
+  const auto choose = [&](double lambda) {
+    std::vector<std::vector<double>> best(lanes, std::vector<double>(levels));
+    std::vector<std::vector<std::size_t>> from(lanes, std::vector<std::size_t>(levels, 0));
+    for (std::size_t j = 0; j < lanes; ++j) {
+      for (std::size_t l = 0; l < levels; ++l) {
+        const double lane = stations[l] + lambda * error(j, l), open = kStationOverhead * stations[l];
+        if (j == 0) {
+          best[j][l] = open + lane;
+          continue;
+        }
+        best[j][l] = best[j - 1][l] + lane;
+        for (std::size_t p = 0; p < l; ++p) {
+          if (best[j - 1][p] + open + lane < best[j][l]) {
+            best[j][l] = best[j - 1][p] + open + lane;
+            from[j][l] = p + 1;  // 0: the same level as the lane before
+          }
+        }
+      }
+    }
+    std::vector<std::size_t> level(lanes);
+    std::size_t l = static_cast<std::size_t>(std::min_element(best.back().begin(), best.back().end()) - best.back().begin());
+    for (std::size_t j = lanes; j-- > 0;) {
+      level[j] = l;
+      if (j > 0 && from[j][l] > 0) l = from[j][l] - 1;
+    }
+    return level;
+  };
+  const auto worst = [&](const std::vector<std::size_t>& level) {
+    double f = 0, m = 0, h = 0;
+    for (std::size_t j = 0; j < lanes; ++j) {
+      f += e.force[j][level[j]];
+      m += e.moment[j][level[j]];
+      h += e.head[j][level[j]];
+    }
+    return std::max({f, m, h});
+  };
+  double lo = 1e-6, hi = 1e12;
+  if (lanes == 0 || worst(choose(hi)) > 1) return {};
+  if (worst(choose(lo)) <= 1) return choose(lo);
+  for (int i = 0; i < 60; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (worst(choose(mid)) <= 1 ? hi : lo) = mid;
+  }
+  return choose(hi);
+}
+
+// Levels of detail: 4, 8, ... 128 stations and one per group, each carrying a band of the components
+// (k ascending, in lanes of four for the SIMD sums): the cheapest choice whose estimated force, moment
+// and head errors are within tolerance (MeasureLevelErrors, CheapestLevels).
 WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea, double tolerance) {
   // Counts up to one station per group (a coarse mesh has fewer than 128 groups).
   const int groups = static_cast<int>(hydro::HullPressureIntegrator(m.hull_B, hydro::HullPressureIntegrator::kPerCluster).GroupCount());
   std::vector<hydro::WaveLevel> empty_levels;
+  std::vector<int> stations;
   for (int n : {4, 8, 16, 32, 64, 128}) {
-    if (n < groups) empty_levels.push_back({n, 0, 0});
+    if (n < groups) stations.push_back(n);
   }
-  empty_levels.push_back({groups, 0, 0});
+  stations.push_back(groups);
+  for (int n : stations) empty_levels.push_back({n, 0, 0});
   auto pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, empty_levels);
+  const LevelErrors e = MeasureLevelErrors(*pressure, m, sea, tolerance);
+  std::vector<std::size_t> level = CheapestLevels(e, stations);
+  const bool within = !level.empty();
+  if (!within) level.assign(e.force.size(), stations.size() - 1);
   const auto& components = sea.components();
   const std::size_t lanes = hydro::detail::ComponentArrays::kLanes;
-  const std::size_t lane_count = (components.size() + lanes - 1) / lanes, level_count = pressure->LevelCount();
-  // error2[lane][level]: the lane's sum of (a e)^2 / 2.
-  std::vector<std::vector<double>> error2(lane_count, std::vector<double>(level_count, 0.0));
-  for (std::size_t i = 0; i < components.size(); ++i) {
-    for (std::size_t l = 0; l < level_count; ++l) {
-      const double e = components[i].amplitude * pressure->LevelError(l, components[i].k, m.equilibrium.pose,
-                                                                       sea.MaxElevation(), sea.SignificantHeight() / 2);
-      error2[i / lanes][l] += 0.5 * e * e;
-    }
-  }
-  std::vector<std::size_t> level(lane_count, 0);
-  const auto estimate = [&] {
-    double sum = 0;
-    for (std::size_t j = 0; j < lane_count; ++j) sum += error2[j][level[j]];
-    return std::sqrt(sum);
-  };
-  while (estimate() > tolerance) {
-    std::size_t worst = lane_count;
-    for (std::size_t j = 0; j < lane_count; ++j) {
-      if (level[j] + 1 < level_count && (worst == lane_count || error2[j][level[j]] > error2[worst][level[worst]])) worst = j;
-    }
-    if (worst == lane_count) break;
-    const std::size_t finer = level[worst] + 1;
-    for (std::size_t j = worst; j < lane_count; ++j) level[j] = std::max(level[j], finer);
-  }
-  std::vector<std::pair<std::size_t, std::size_t>> bands(level_count, {0, 0});
-  for (std::size_t j = 0; j < lane_count; ++j) {
+  std::vector<std::pair<std::size_t, std::size_t>> bands(stations.size(), {0, 0});
+  double force = 0, moment = 0, head = 0;
+  for (std::size_t j = 0; j < level.size(); ++j) {
     auto& band = bands[level[j]];
     if (band.first == band.second) band.first = j * lanes;
     band.second = std::min(components.size(), (j + 1) * lanes);
+    force += e.force[j][level[j]];
+    moment += e.moment[j][level[j]];
+    head += e.head[j][level[j]];
   }
   pressure->SetBands(bands);
-  return {pressure, "stations", estimate(), {}};
+  return {pressure, "stations", tolerance * std::sqrt(head),
+          {kWrenchTolerance * std::sqrt(force), kWrenchTolerance * std::sqrt(moment)}, within};
 }
 
 // Seas short for the groups. On a mesh whose edges are short for the waves, sum the components at every
@@ -307,7 +442,7 @@ void ChooseWaveStations(Model& m, double ramp) {
   }
   m.wave_model_tolerance_m = 0.2 * sea->SignificantHeight() / 4;
   WaveModelChoice choice = ChooseStations(m, *sea, m.wave_model_tolerance_m);
-  if (choice.error > m.wave_model_tolerance_m) {
+  if (!choice.within) {
     choice = ChooseFallback(m.hull_B, *sea, m.wave_model_tolerance_m);
     m.warnings.push_back(choice.method == "vertices"
                              ? "the sea's short waves need the wave field at every hull vertex a crest can reach (of " +
@@ -329,6 +464,10 @@ void ChooseWaveStations(Model& m, double ramp) {
                   : m.wave_method == "clusters" ? static_cast<int>(chosen->ClusterCount())
                                                 : 0;
   m.wave_model_error_m = choice.error;
+  if (m.wave_method == "stations") {
+    m.wave_estimated_error = choice.estimated;
+    m.wave_wrench_tolerance = kWrenchTolerance;
+  }
   m.wave_measured_error = MeasureWaveError(*chosen, m, *sea, SampleWaveStates(m, *sea, ramp));
   if (choice.error > m.wave_model_tolerance_m) {
     double k_max = 0;

@@ -165,8 +165,9 @@ TEST(RunCommand, SummaryListsEveryOtherFileWithItsSizeAndSha256) {
 
 TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
   // Issue 13's contract: method, stations, estimated_error; with the levels of detail and the errors
-  // measured against the exact evaluation when the scenario was compiled. Tp 2 s chop on the SWATH:
-  // two levels, the longer half of the components on 4 stations (tests/sim/model_compiler_test.cpp).
+  // measured against the exact evaluation when the scenario was compiled, and the force and moment
+  // errors estimated when the levels were chosen. Tp 2 s chop on the SWATH: levels of detail, the
+  // longest components on 4 stations (tests/sim/model_compiler_test.cpp).
   const fs::path out = TempDir("wave_model") / "out";
   const CliResult r = RunBinary({"run", testing::SourcePath("scenarios/swath_jonswap.yaml"), "-o", out.string(), "-q",
                                  "--duration", "2", "--no-plots", "--set", "environment.waves.hs_m=0.1", "--set",
@@ -186,6 +187,11 @@ TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
   for (const char* key : {"force_error", "moment_error"}) {
     EXPECT_GT(w[key].get<double>(), 0.0) << key;
     EXPECT_LT(w[key].get<double>(), 0.1) << key;
+  }
+  EXPECT_DOUBLE_EQ(w["wrench_tolerance"].get<double>(), 0.02);
+  for (const char* key : {"estimated_force_error", "estimated_moment_error"}) {
+    EXPECT_GT(w[key].get<double>(), 0.0) << key;
+    EXPECT_LE(w[key].get<double>(), w["wrench_tolerance"].get<double>()) << key;
   }
 }
 

@@ -112,43 +112,51 @@ std::shared_ptr<const Model> SwathInChop(double tp, int components = 64) {
 }
 
 TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
-  // The default SWATH (5 cm edges) in JONSWAP Hs 0.1 m: Tp 3 s holds on 4 stations; Tp 2 s needs finer
-  // levels for its shorter components, the longest still on 4 stations; Tp 1 s is short even for one
-  // station per group and falls to one expansion per cluster (README, bench/chop_bench).
+  // The default SWATH (5 cm edges) in JONSWAP Hs 0.1 m. Tp 3 s and Tp 2 s take levels of detail, the
+  // longest waves on 4 stations, the shorter Tp 2 s on more stations in all; each choice is within the
+  // 2 % of force and moment it was chosen for, and within the head tolerance. Tp 1 s is short even for
+  // one station per group and falls to one expansion per cluster (README, bench/chop_bench).
   const auto swell = SwathInChop(3.0), chop = SwathInChop(2.0), short_chop = SwathInChop(1.0);
-  EXPECT_EQ(swell->wave_method, "stations");
-  EXPECT_EQ(swell->wave_stations, 4);
-  ASSERT_EQ(swell->wave_levels.size(), 1u);
-  EXPECT_EQ(swell->wave_levels[0], std::make_pair(4, 64));
-  EXPECT_LE(swell->wave_model_error_m, swell->wave_model_tolerance_m);
-  EXPECT_EQ(chop->wave_method, "stations");
-  ASSERT_GE(chop->wave_levels.size(), 2u);
-  EXPECT_EQ(chop->wave_levels[0].first, 4);
-  int carried = 0;
-  for (std::size_t l = 0; l < chop->wave_levels.size(); ++l) {
-    carried += chop->wave_levels[l].second;
-    if (l > 0) {
-      EXPECT_GT(chop->wave_levels[l].first, chop->wave_levels[l - 1].first);
+  for (const auto* m : {swell.get(), chop.get()}) {
+    EXPECT_EQ(m->wave_method, "stations");
+    ASSERT_GE(m->wave_levels.size(), 1u);
+    EXPECT_EQ(m->wave_levels[0].first, 4);
+    int carried = 0;
+    for (std::size_t l = 0; l < m->wave_levels.size(); ++l) {
+      carried += m->wave_levels[l].second;
+      if (l > 0) {
+        EXPECT_GT(m->wave_levels[l].first, m->wave_levels[l - 1].first);
+      }
     }
+    EXPECT_EQ(carried, 64);
+    EXPECT_DOUBLE_EQ(m->wave_wrench_tolerance, 0.02);
+    EXPECT_LE(m->wave_estimated_error.force, m->wave_wrench_tolerance);
+    EXPECT_LE(m->wave_estimated_error.moment, m->wave_wrench_tolerance);
+    EXPECT_GT(m->wave_estimated_error.moment, 0.0);  // measured, not assumed
+    EXPECT_LE(m->wave_model_error_m, m->wave_model_tolerance_m);
   }
-  EXPECT_EQ(carried, 64);
-  EXPECT_LE(chop->wave_model_error_m, chop->wave_model_tolerance_m);
+  EXPECT_GT(chop->wave_stations, swell->wave_stations);
   EXPECT_EQ(short_chop->wave_method, "clusters");
   EXPECT_EQ(static_cast<std::size_t>(short_chop->wave_points), short_chop->pressure->ClusterCount());
 }
 
 TEST(ModelCompiler, TheChosenWaveModelHoldsTheExactEvaluationOverARangeOfSeas) {
-  // The pressure wrench of the chosen model against the exact per-vertex evaluation
-  // (PressureWrenchReference) at 20 states around the boat's rest: heave +-3 cm, roll and pitch +-5 deg,
-  // any heading, times after the ramp. RMS of the difference over RMS of the exact wrench's
-  // fluctuation. Measured on this sample (and over 10 s runs by bench/chop_bench.cpp):
-  //   Tp 1.5 s 64 components: force 0.3 %, moment 0.8 %; Tp 2 s: 0.6 %, 2.5 %;
-  //   Tp 3 s: 0.3 %, 1.3 %; Tp 3 s 256 components: 0.5 %, 1.7 %.
-  // Bounds: force 2 % (issue 13), moment 4 % (the estimate is of head, and the moment weighs the
-  // hull's ends, farthest from their stations).
+  // The levels are chosen on an estimate made at rest, one component at a time (MeasureLevelErrors in
+  // sim/model_compiler.cpp). Two checks away from rest, with the whole sea:
+  // - the compiler's own measurement on 16 states (heave within Hs / 2, roll and pitch within 5 deg),
+  //   relative to the waves' part of the exact force and moment. Bound: 1.5 times the 2 % the estimate
+  //   is held to. Measured (force, moment): Tp 1.5 s 0.6 %, 1.0 %; Tp 2 s 0.7 %, 1.2 %; Tp 3 s 0.4 %,
+  //   1.8 %; Tp 3 s with 256 components 0.2 %, 0.6 % (estimated 0.4 %, 0.8 %; 0.6 %, 1.8 %; 0.3 %, 1.8 %;
+  //   0.3 %, 1.2 %).
+  // - the pressure wrench against PressureWrenchReference at 20 other states (heave +-3 cm, roll and
+  //   pitch +-5 deg, any heading, times after the ramp), RMS of the difference over RMS of the exact
+  //   wrench's fluctuation (as bench/chop_bench.cpp measures the runs). Bound: issue 13's 2 %.
+  //   Measured: 0.2 %, 0.7 %; 0.3 %, 0.9 %; 0.2 %, 0.4 %; 0.1 %, 0.4 %.
   for (const auto& [tp, components] : std::vector<std::pair<double, int>>{{1.5, 64}, {2.0, 64}, {3.0, 64}, {3.0, 256}}) {
     const auto m = SwathInChop(tp, components);
     ASSERT_EQ(m->wave_method, "stations") << tp;
+    EXPECT_LE(m->wave_measured_error.force, 1.5 * m->wave_wrench_tolerance) << "Tp " << tp << " s, " << components;
+    EXPECT_LE(m->wave_measured_error.moment, 1.5 * m->wave_wrench_tolerance) << "Tp " << tp << " s, " << components;
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::vector<hydro::Wrench> fast, exact;
@@ -175,12 +183,13 @@ TEST(ModelCompiler, TheChosenWaveModelHoldsTheExactEvaluationOverARangeOfSeas) {
     }
     const double force_error = std::sqrt(df / vf), moment_error = std::sqrt(dm / vm);
     EXPECT_LT(force_error, 0.02) << "Tp " << tp << " s, " << components << " components";
-    EXPECT_LT(moment_error, 0.04) << "Tp " << tp << " s, " << components << " components";
+    EXPECT_LT(moment_error, 0.02) << "Tp " << tp << " s, " << components << " components";
     RecordProperty("tp_" + std::to_string(static_cast<int>(10 * tp)) + "_" + std::to_string(components),
                    std::to_string(force_error) + " " + std::to_string(moment_error));
     if (std::getenv("VESSELSIM_PRINT_TABLES")) {
-      std::printf("Tp %.1f s, %d components: %d stations, force error %.4f, moment error %.4f\n", tp, components,
-                  m->wave_stations, force_error, moment_error);
+      std::printf("Tp %.1f s, %d components: %d stations, estimated %.4f %.4f, measured %.4f %.4f, reference %.4f %.4f\n",
+                  tp, components, m->wave_stations, m->wave_estimated_error.force, m->wave_estimated_error.moment,
+                  m->wave_measured_error.force, m->wave_measured_error.moment, force_error, moment_error);
     }
   }
 }

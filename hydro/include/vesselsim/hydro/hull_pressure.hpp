@@ -28,7 +28,9 @@
 //   SecondSums); only the triangles of the clusters the waterline cuts are clipped, with d and h at
 //   their corners. The error is the expansions' third-order remainder, a (k R)^3 / 6 per component at
 //   distance R from its station (LevelError), which is what makes irregular seas affordable: S stations
-//   instead of every wet vertex, and short waves only on the levels fine enough for them.
+//   instead of every wet vertex, and short waves only on the levels fine enough for them. Which levels
+//   carry which band is the compiler's choice (sim/ ChooseStations): the cheapest within tolerance of
+//   the force and moment errors it measures level by level, and of LevelError.
 //   Seas too short even for one station per group, two fallbacks (sim/ ChooseFallback): on a mesh fine
 //   for the waves, the components are summed exactly at every vertex of every cluster a crest can
 //   reach (by SIMD, LinearWaveField::Heads) and every such triangle is clipped and integrated: the

@@ -78,6 +78,7 @@ class LinearWaveField final : public WaveField {
   double Ramp(double t) const;
   // Spectral moment m0 = sum a^2 / 2 and Hs = 4 sqrt(m0) of the components (REFERENCES.md).
   double SignificantHeight() const;
+  double depth() const { return depth_; }  // [m] of water (infinite: deep)
 
  private:
   // Per component, what does not change with time or place: direction cosines, wave-number components,

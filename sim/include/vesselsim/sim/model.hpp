@@ -171,6 +171,10 @@ struct Model {
   // The model's pressure force and moment against the exact evaluation, measured when compiled (RMS
   // of the difference over RMS of the exact one's fluctuation, on states around rest).
   WaveModelError wave_measured_error;
+  // Stations mode: the force and moment errors the levels were chosen on (estimated on the hull at
+  // rest, as fractions of the waves' own force and moment), and their tolerance.
+  WaveModelError wave_estimated_error;
+  double wave_wrench_tolerance = 0;
   double wave_model_error_m = 0, wave_model_tolerance_m = 0;
   RunConfig run;                       // the run driver's part (record/)
 };
