@@ -319,7 +319,9 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
 // bisected for the cheapest choice whose largest error sum is at most 1. Empty when no choice is
 // within tolerance, not even every lane on its most exact level.
 std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<int>& stations) {
-  constexpr double kStationOverhead = 2;
+  // bench/chop_bench.cpp, four seas of 64 components (4 to 254 stations, 64 to 1,636 station-lanes): a
+  // step took 9.9 us + 0.024 us per station-lane + 0.14 us per station, least squares.
+  constexpr double kStationOverhead = 6;
   const std::size_t lanes = e.force.size(), levels = stations.size();
   const auto error = [&](std::size_t j, std::size_t l) { return e.force[j][l] + e.moment[j][l] + e.head[j][l]; };
   const auto choose = [&](double lambda) {
