@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,11 @@ void BM_Chop(benchmark::State& bench) {
   double points = 0;
   for (auto _ : bench) {
     simulator.Step(s);
+    // A boat that capsized stops stepping: its speed would be no speed at all.
+    if (s.status != sim::RunStatus::kOk) {
+      bench.SkipWithError(("the run ended early: " + s.reason).c_str());
+      return;
+    }
     if (s.t > start.t + 100.0) s = start;
     ++steps;
   }
@@ -109,6 +115,10 @@ double RealTimeFactor(const std::shared_ptr<const sim::Model>& model) {
   int steps = 0;
   while (steps < 200 || std::clock() - start < CLOCKS_PER_SEC / 2) {
     simulator.Step(s);
+    if (s.status != sim::RunStatus::kOk) {
+      std::cerr << "vesselsim_bench_chop: the run ended early: " << s.reason << "\n";
+      std::exit(3);
+    }
     ++steps;
   }
   const double cpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
