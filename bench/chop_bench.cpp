@@ -37,12 +37,8 @@ std::shared_ptr<const sim::Model> ChopModel(double tp, int components, std::vect
   return sim::Compile(scenario::LoadScenario(VESSELSIM_SOURCE_DIR "/scenarios/swath_jonswap.yaml", more));
 }
 
-struct WrenchError {
-  double force = 0, moment = 0;
-};
-
 // Every 50th step over 10 s after the ramp: the run's wrench and the exact one on the same state.
-WrenchError MeasureError(const sim::Model& m, sim::Simulator& simulator, sim::State& s) {
+hydro::WrenchError MeasureError(const sim::Model& m, sim::Simulator& simulator, sim::State& s) {
   std::vector<hydro::Wrench> fast, exact;
   for (int i = 0; i < 5000; ++i) {
     simulator.Step(s);
@@ -50,19 +46,7 @@ WrenchError MeasureError(const sim::Model& m, sim::Simulator& simulator, sim::St
     fast.push_back(m.pressure->PressureWrench(s.pose(), m.rho * m.g, *m.waves, s.t));
     exact.push_back(m.pressure->PressureWrenchReference(s.pose(), m.rho * m.g, *m.waves, s.t));
   }
-  hydro::Vec3 mean_f = hydro::Vec3::Zero(), mean_m = hydro::Vec3::Zero();
-  for (const auto& w : exact) {
-    mean_f += w.force_B / exact.size();
-    mean_m += w.torque_B / exact.size();
-  }
-  double df = 0, dm = 0, vf = 0, vm = 0;
-  for (std::size_t i = 0; i < exact.size(); ++i) {
-    df += (fast[i].force_B - exact[i].force_B).squaredNorm();
-    dm += (fast[i].torque_B - exact[i].torque_B).squaredNorm();
-    vf += (exact[i].force_B - mean_f).squaredNorm();
-    vm += (exact[i].torque_B - mean_m).squaredNorm();
-  }
-  return {std::sqrt(df / vf), std::sqrt(dm / vm)};
+  return hydro::RelativeRmsError(fast, exact, exact);
 }
 
 void BM_Chop(benchmark::State& bench) {
@@ -71,7 +55,7 @@ void BM_Chop(benchmark::State& bench) {
   sim::Simulator simulator(model);
   sim::State s = simulator.InitialState();
   for (int i = 0; i < 5000; ++i) simulator.Step(s);  // past the 10 s ramp
-  const WrenchError error = MeasureError(*model, simulator, s);
+  const hydro::WrenchError error = MeasureError(*model, simulator, s);
   const sim::State start = s;
   std::int64_t steps = 0;
   hydro::PressureStats stats;

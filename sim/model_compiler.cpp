@@ -193,21 +193,14 @@ std::vector<WaveErrorSample> SampleWaveStates(const Model& m, const hydro::Linea
 
 WaveModelError MeasureWaveError(const hydro::HullPressureIntegrator& pressure, const Model& m,
                                 const hydro::LinearWaveField& sea, const std::vector<WaveErrorSample>& samples) {
-  Vec3 mean_f = Vec3::Zero(), mean_m = Vec3::Zero();
-  for (const auto& s : samples) {
-    mean_f += s.waves.force_B / static_cast<double>(samples.size());
-    mean_m += s.waves.torque_B / static_cast<double>(samples.size());
-  }
-  double df = 0, dm = 0, vf = 0, vm = 0;
+  std::vector<hydro::Wrench> model, exact, waves;
   hydro::HullPressureIntegrator::Scratch scratch;
   for (const auto& s : samples) {
-    const hydro::Wrench w = pressure.PressureWrench(s.pose, m.rho * m.g, sea, s.t, nullptr, &scratch);
-    df += (w.force_B - s.exact.force_B).squaredNorm();
-    dm += (w.torque_B - s.exact.torque_B).squaredNorm();
-    vf += (s.waves.force_B - mean_f).squaredNorm();
-    vm += (s.waves.torque_B - mean_m).squaredNorm();
+    model.push_back(pressure.PressureWrench(s.pose, m.rho * m.g, sea, s.t, nullptr, &scratch));
+    exact.push_back(s.exact);
+    waves.push_back(s.waves);
   }
-  return {vf > 0 ? std::sqrt(df / vf) : 0.0, vm > 0 ? std::sqrt(dm / vm) : 0.0};
+  return hydro::RelativeRmsError(model, exact, waves);
 }
 
 struct WaveModelChoice {

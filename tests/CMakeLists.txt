@@ -29,6 +29,7 @@ if(TARGET vesselsim_firmware)
 endif()
 
 vesselsim_test_suite(vesselsim_hydro_tests unit
+  hydro/geometry_test.cpp
   hydro/triangle_mesh_test.cpp
   hydro/mass_properties_test.cpp
   hydro/free_surface_clip_test.cpp

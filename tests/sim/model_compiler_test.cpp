@@ -169,19 +169,7 @@ TEST(ModelCompiler, TheChosenWaveModelHoldsTheExactEvaluationOverARangeOfSeas) {
       fast.push_back(m->pressure->PressureWrench(pose, m->rho * m->g, *m->waves, t));
       exact.push_back(m->pressure->PressureWrenchReference(pose, m->rho * m->g, *m->waves, t));
     }
-    hydro::Vec3 mean_f = hydro::Vec3::Zero(), mean_m = hydro::Vec3::Zero();
-    for (const auto& w : exact) {
-      mean_f += w.force_B / 20.0;
-      mean_m += w.torque_B / 20.0;
-    }
-    double df = 0, dm = 0, vf = 0, vm = 0;
-    for (std::size_t i = 0; i < exact.size(); ++i) {
-      df += (fast[i].force_B - exact[i].force_B).squaredNorm();
-      dm += (fast[i].torque_B - exact[i].torque_B).squaredNorm();
-      vf += (exact[i].force_B - mean_f).squaredNorm();
-      vm += (exact[i].torque_B - mean_m).squaredNorm();
-    }
-    const double force_error = std::sqrt(df / vf), moment_error = std::sqrt(dm / vm);
+    const auto [force_error, moment_error] = hydro::RelativeRmsError(fast, exact, exact);
     EXPECT_LT(force_error, 0.02) << "Tp " << tp << " s, " << components << " components";
     EXPECT_LT(moment_error, 0.02) << "Tp " << tp << " s, " << components << " components";
     RecordProperty("tp_" + std::to_string(static_cast<int>(10 * tp)) + "_" + std::to_string(components),

@@ -1,6 +1,8 @@
 #pragma once
 // Small shared geometry types for the hydrodynamics room. Frames follow DESIGN.md:
 // world N is NED, body B is x forward, y starboard, z down, origin at the centre of gravity.
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -39,6 +41,15 @@ inline Mat3 Skew(const Vec3& a) {
   s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
   return s;
 }
+
+// How far a series of wrenches is from the exact series, force and moment apart: the RMS of the
+// difference over the RMS fluctuation (about its mean) of `scale`, the exact series itself or the part
+// of it being judged (fractions; 0 where `scale` does not fluctuate).
+struct WrenchError {
+  double force = 0, moment = 0;
+};
+WrenchError RelativeRmsError(const std::vector<Wrench>& model, const std::vector<Wrench>& exact,
+                             const std::vector<Wrench>& scale);
 
 // ZYX Euler angles (roll phi, pitch theta, yaw psi) <-> rotation R_NB (Fossen eq. 2.18).
 Mat3 RotationFromEuler(double roll, double pitch, double yaw);

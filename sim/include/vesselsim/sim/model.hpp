@@ -82,9 +82,7 @@ struct RunConfig {
 };
 
 // How far a wave model's pressure force and moment are from the exact evaluation (fractions).
-struct WaveModelError {
-  double force = 0, moment = 0;
-};
+using WaveModelError = hydro::WrenchError;
 
 // Copyable; the large parts are shared and immutable. Holds no scenario: everything the step and the
 // reports read is compiled into typed members (DESIGN.md, one run as data, step 2).
