@@ -289,9 +289,8 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
     bands[l] = {0, 1};  // the level alone carries the one component of each field `alone`
     pressure.SetBands(bands);
     for (std::size_t i = 0; i < components.size(); ++i) {
-      for (std::size_t s = 0; s < 4; ++s) {
+      for (std::size_t s = 0; s < 4 && reference_holds(i); ++s) {
         const double t = s % 2 == 0 ? 0.0 : base::kPi / 2 / components[i].omega;
-        if (!reference_holds(i)) break;
         const hydro::Wrench w = pressure.PressureWrench(poses[s / 2], rho_g, alone[i], t, nullptr, &scratch);
         e.force[i / lanes][l] += (w.force_B - exact_waves[i][s].force_B).squaredNorm() / (force2 * wrench2);
         e.moment[i / lanes][l] += (w.torque_B - exact_waves[i][s].torque_B).squaredNorm() / (moment2 * wrench2);
@@ -355,7 +354,7 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
   };
   double lo = 1e-6, hi = 1e12;
   if (lanes == 0 || worst(choose(hi)) > 1) return {};
-  if (worst(choose(lo)) <= 1) return choose(lo);
+  if (std::vector<std::size_t> cheapest = choose(lo); worst(cheapest) <= 1) return cheapest;
   for (int i = 0; i < 60; ++i) {
     const double mid = std::sqrt(lo * hi);
     (worst(choose(mid)) <= 1 ? hi : lo) = mid;
