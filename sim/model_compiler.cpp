@@ -220,18 +220,21 @@ constexpr double kWrenchTolerance = 0.02;
 // three sums over the lanes is at most 1.
 struct LevelErrors {
   std::vector<std::vector<double>> force, moment, head;  // [lane][level]
+  std::vector<double> head_tolerance;  // [m] per lane: what its head error is a fraction of
 };
 
 // The wrench errors are measured one component at a time, which the linear waves allow: alone, at two
-// times a quarter period apart (the real and imaginary parts of its response) and at two headings (the
-// boat at rest and turned 90 deg), its waves' exact force and moment on the hull (less the calm
-// water's), and the difference of each level's from it. Components of other frequencies do not
+// times a quarter period apart (the real and imaginary parts of its response) and in three poses (the
+// boat at rest, turned 90 deg, and sunk Hs / 2 so that the water stands where the sea's crests raise
+// it), its waves' exact force and moment on the hull (less the calm water's), and the difference of
+// each level's from it. Components of other frequencies do not
 // correlate over a run, so the squares add: the force error over the waves' force, RMS for RMS, is
 // sqrt(sum of the squared differences / sum of the squared forces), and so for the moment. The head
-// error is the sum of the components' (a LevelError)^2 / 2 over the tolerance in head, for the water
-// the sea raises the hull into, which the boat at rest does not see.
+// error is the sum of the components' (a LevelError)^2 / 2 over the tolerance in head, over every group
+// a crest can reach: the backstop for the highest crests, where the quadratics grow without bound on
+// waves short for their stations (Tp 1 s on the default SWATH, which capsizes without it).
 LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Model& m, const hydro::LinearWaveField& sea,
-                               double head_tolerance) {
+                               double head_tolerance, double strict_head_tolerance) {
   const auto& components = sea.components();
   const std::size_t lanes = hydro::detail::ComponentArrays::kLanes;
   const std::size_t lane_count = (components.size() + lanes - 1) / lanes, level_count = pressure.LevelCount();
@@ -239,18 +242,19 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
   e.force.assign(lane_count, std::vector<double>(level_count, 0.0));
   e.moment = e.head = e.force;
   const hydro::HullPressureIntegrator exact(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
-  std::vector<hydro::Pose> poses(2, m.equilibrium.pose);
+  std::vector<hydro::Pose> poses(3, m.equilibrium.pose);
   poses[1].R_NB = hydro::RotationFromEuler(0, 0, base::kPi / 2) * poses[1].R_NB;
+  poses[2].p_NB_N.z() += sea.SignificantHeight() / 2;
   const double rho_g = m.rho * m.g;
   std::vector<hydro::Wrench> calm;
   for (const auto& pose : poses) calm.push_back(exact.PressureWrench(pose, rho_g, hydro::CalmWater{}, 0.0));
   // exact_waves[component][pose x time]
   std::deque<hydro::LinearWaveField> alone;  // not movable
-  std::vector<std::array<hydro::Wrench, 4>> exact_waves(components.size());
+  std::vector<std::array<hydro::Wrench, 6>> exact_waves(components.size());
   double force2 = 0, moment2 = 0;
   for (std::size_t i = 0; i < components.size(); ++i) {
     alone.emplace_back(std::vector<hydro::WaveComponent>{components[i]}, sea.depth(), 0.0);
-    for (std::size_t s = 0; s < 4; ++s) {
+    for (std::size_t s = 0; s < 2 * poses.size(); ++s) {
       const double t = s % 2 == 0 ? 0.0 : base::kPi / 2 / components[i].omega;
       hydro::Wrench& w = exact_waves[i][s];
       w = exact.PressureWrench(poses[s / 2], rho_g, alone[i], t);
@@ -262,7 +266,7 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
   // the mean edge of the triangles a crest can reach at rest): where that is above 5 % the mesh is
   // coarse for the lane, the difference is as much the reference's as the model's (the quadratic heads
   // integrate closer to the truth than the interpolation, see ChooseFallback), and the head estimate
-  // alone judges the lane.
+  // alone judges the lane, to the strict tolerance.
   double edge = 0, edge_area = 0;
   for (const auto& tri : m.hull_B.triangles) {
     std::array<Vec3, 3> r;
@@ -281,7 +285,10 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
     const double kl = components[std::min(components.size() - 1, (i / lanes + 1) * lanes - 1)].k * edge;
     return kl * kl / 8 <= 0.05;
   };
-  const double wrench2 = kWrenchTolerance * kWrenchTolerance, head2 = head_tolerance * head_tolerance;
+  const double wrench2 = kWrenchTolerance * kWrenchTolerance;
+  for (std::size_t j = 0; j < lane_count; ++j) {
+    e.head_tolerance.push_back(reference_holds(j * lanes) ? head_tolerance : strict_head_tolerance);
+  }
   hydro::HullPressureIntegrator::Scratch scratch;
   std::vector<std::pair<std::size_t, std::size_t>> bands(level_count);
   for (std::size_t l = 0; l < level_count; ++l) {
@@ -289,7 +296,7 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
     bands[l] = {0, 1};  // the level alone carries the one component of each field `alone`
     pressure.SetBands(bands);
     for (std::size_t i = 0; i < components.size(); ++i) {
-      for (std::size_t s = 0; s < 4 && reference_holds(i); ++s) {
+      for (std::size_t s = 0; s < 2 * poses.size() && reference_holds(i); ++s) {
         const double t = s % 2 == 0 ? 0.0 : base::kPi / 2 / components[i].omega;
         const hydro::Wrench w = pressure.PressureWrench(poses[s / 2], rho_g, alone[i], t, nullptr, &scratch);
         e.force[i / lanes][l] += (w.force_B - exact_waves[i][s].force_B).squaredNorm() / (force2 * wrench2);
@@ -297,7 +304,7 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
       }
       const double h = components[i].amplitude * pressure.LevelError(l, components[i].k, m.equilibrium.pose,
                                                                       sea.MaxElevation(), sea.SignificantHeight() / 2);
-      e.head[i / lanes][l] += 0.5 * h * h / head2;
+      e.head[i / lanes][l] += 0.5 * h * h / (e.head_tolerance[i / lanes] * e.head_tolerance[i / lanes]);
     }
   }
   return e;
@@ -365,7 +372,10 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
 // Levels of detail: 4, 8, ... 128 stations and one per group, each carrying a band of the components
 // (k ascending, in lanes of four for the SIMD sums): the cheapest choice whose estimated force, moment
 // and head errors are within tolerance (MeasureLevelErrors, CheapestLevels).
-WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea, double tolerance) {
+// `tolerance` in head where the wrench errors are measured, `strict_tolerance` on lanes the head alone
+// judges.
+WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea, double tolerance,
+                               double strict_tolerance) {
   // Counts up to one station per group (a coarse mesh has fewer than 128 groups).
   const int groups = static_cast<int>(hydro::HullPressureIntegrator(m.hull_B, hydro::HullPressureIntegrator::kPerCluster).GroupCount());
   std::vector<hydro::WaveLevel> empty_levels;
@@ -376,7 +386,7 @@ WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea
   stations.push_back(groups);
   for (int n : stations) empty_levels.push_back({n, 0, 0});
   auto pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, empty_levels);
-  const LevelErrors e = MeasureLevelErrors(*pressure, m, sea, tolerance);
+  const LevelErrors e = MeasureLevelErrors(*pressure, m, sea, tolerance, strict_tolerance);
   std::vector<std::size_t> level = CheapestLevels(e, stations);
   const bool within = !level.empty();
   if (!within) level.assign(e.force.size(), stations.size() - 1);
@@ -390,10 +400,10 @@ WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea
     band.second = std::min(components.size(), (j + 1) * lanes);
     force += e.force[j][level[j]];
     moment += e.moment[j][level[j]];
-    head += e.head[j][level[j]];
+    head += e.head[j][level[j]] * e.head_tolerance[j] * e.head_tolerance[j];
   }
   pressure->SetBands(bands);
-  return {pressure, "stations", tolerance * std::sqrt(head),
+  return {pressure, "stations", std::sqrt(head),
           {kWrenchTolerance * std::sqrt(force), kWrenchTolerance * std::sqrt(moment)}, within};
 }
 
@@ -434,9 +444,16 @@ void ChooseWaveStations(Model& m, double ramp) {
     m.pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B);
     return;
   }
-  m.wave_model_tolerance_m = 0.2 * sea->SignificantHeight() / 4;
-  WaveModelChoice choice = ChooseStations(m, *sea, m.wave_model_tolerance_m);
+  // The tolerance in pressure head, a fraction of the sea's standard deviation: two tenths where the
+  // head estimate alone judges (the fallbacks; the stations on lanes where the mesh is coarse for the
+  // reference, MeasureLevelErrors), three tenths as the stations' backstop beside the force and moment
+  // they are chosen on (two tenths sent Tp 1.5 s chop to 254 stations where 80 hold the moment within
+  // 1.6 %; with four tenths Tp 1 s capsizes, bench/chop_bench.cpp).
+  const double sigma = sea->SignificantHeight() / 4;
+  m.wave_model_tolerance_m = 0.3 * sigma;
+  WaveModelChoice choice = ChooseStations(m, *sea, m.wave_model_tolerance_m, 0.2 * sigma);
   if (!choice.within) {
+    m.wave_model_tolerance_m = 0.2 * sigma;
     choice = ChooseFallback(m.hull_B, *sea, m.wave_model_tolerance_m);
     m.warnings.push_back(choice.method == "vertices"
                              ? "the sea's short waves need the wave field at every hull vertex a crest can reach (of " +
