@@ -282,8 +282,19 @@ void HullPressureIntegrator::BuildRuns() {
       if (level.begin < level.end) models.push_back(level.offset + static_cast<std::size_t>(level.group_station[g]));
     }
     const auto [it, added] = run_of.try_emplace(models, runs_.size());
-    if (added) runs_.push_back({models, {}});
+    if (added) runs_.push_back({models, {}, {}, {}});
     runs_[it->second].groups.push_back(g);
+  }
+  for (StationRun& run : runs_) {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    WetSums sums;
+    for (std::size_t g : run.groups) {
+      lo = lo.cwiseMin(groups_[g].centre - groups_[g].half);
+      hi = hi.cwiseMax(groups_[g].centre + groups_[g].half);
+      sums += groups_[g].sums;
+      run.second += group_second_[g];
+    }
+    run.box = MakeCluster(0, 0, lo, hi, sums);
   }
 }
 
@@ -626,6 +637,10 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
                                                  PressureStats& stats) const {
   // d = z + zeta and h = z + q, z = w . r + p_z exactly, the waves from the run's station on each level.
   // (A station too high for any crest kept an old model; it serves only groups culled below.)
+  if (OutOfReach(run.box, pose, reach)) {
+    stats.dry_groups += run.groups.size();
+    return;
+  }
   QuadraticField depth = QuadraticField::From(pose.p_NB_N.z(), pose.R_NB.row(2).transpose(), Mat3::Zero());
   QuadraticField head = depth;
   for (std::size_t m : run.models) {
@@ -634,6 +649,11 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
   }
   std::array<double, 6> curvature;
   for (std::size_t i = 0; i < 6; ++i) curvature[i] = std::abs(depth.c[i + 4]);
+  if (const int run_state = Classify(run.box, depth, curvature); run_state != 0) {
+    (run_state < 0 ? stats.dry_groups : stats.wet_groups) += run.groups.size();
+    if (run_state > 0) AddWet(run.box.sums, run.second, head, sum);
+    return;
+  }
   WetSums wet;
   SecondSums wet_second;
   for (std::size_t gi : run.groups) {

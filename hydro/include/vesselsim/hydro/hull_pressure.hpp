@@ -274,10 +274,13 @@ class HullPressureIntegrator {
   void BuildClusterCorners();
   std::vector<DetailLevel> levels_;
   // Groups that have the same station on every level share one quadratic depth and head, and their
-  // wholly wet parts are summed before one closed-form integration.
+  // wholly wet parts are summed before one closed-form integration. A run wholly dry or wholly wet as a
+  // box is decided at once, without its groups (most of a SWATH's pontoons are under the troughs).
   struct StationRun {
     std::vector<std::size_t> models;  // per level, the index in Scratch::models
     std::vector<std::size_t> groups;
+    Cluster box;          // the groups' bounding box and their closed-form sums
+    SecondSums second;
   };
   std::vector<StationRun> runs_;
   void BuildRuns();
