@@ -224,10 +224,11 @@ struct LevelErrors {
 };
 
 // The wrench errors are measured one component at a time, which the linear waves allow: alone, at two
-// times a quarter period apart (the real and imaginary parts of its response) and in three poses (the
-// boat at rest, turned 90 deg, and sunk Hs / 2 so that the water stands where the sea's crests raise
-// it), its waves' exact force and moment on the hull (less the calm water's), and the difference of
-// each level's from it. Components of other frequencies do not
+// times a quarter period apart (the real and imaginary parts of its response) and in four poses (the
+// boat at rest, turned 90 deg, sunk Hs / 2 so that the water stands where the sea's crests raise it,
+// and heeled and trimmed 5 deg at 45 deg, off rest as the compiler's measurement on 16 states is),
+// its waves' exact force and moment on the hull (less the calm water's), and the difference of each
+// level's from it. Components of other frequencies do not
 // correlate over a run, so the squares add: the force error over the waves' force, RMS for RMS, is
 // sqrt(sum of the squared differences / sum of the squared forces), and so for the moment. The head
 // error is the sum of the components' (a LevelError)^2 / 2 over the tolerance in head, over every group
@@ -242,15 +243,16 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
   e.force.assign(lane_count, std::vector<double>(level_count, 0.0));
   e.moment = e.head = e.force;
   const hydro::HullPressureIntegrator exact(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
-  std::vector<hydro::Pose> poses(3, m.equilibrium.pose);
+  std::vector<hydro::Pose> poses(4, m.equilibrium.pose);
   poses[1].R_NB = hydro::RotationFromEuler(0, 0, base::kPi / 2) * poses[1].R_NB;
   poses[2].p_NB_N.z() += sea.SignificantHeight() / 2;
+  poses[3].R_NB = hydro::RotationFromEuler(5 * base::kPi / 180, 5 * base::kPi / 180, base::kPi / 4) * poses[3].R_NB;
   const double rho_g = m.rho * m.g;
   std::vector<hydro::Wrench> calm;
   for (const auto& pose : poses) calm.push_back(exact.PressureWrench(pose, rho_g, hydro::CalmWater{}, 0.0));
   // exact_waves[component][pose x time]
   std::deque<hydro::LinearWaveField> alone;  // not movable
-  std::vector<std::array<hydro::Wrench, 6>> exact_waves(components.size());
+  std::vector<std::array<hydro::Wrench, 8>> exact_waves(components.size());
   double force2 = 0, moment2 = 0;
   for (std::size_t i = 0; i < components.size(); ++i) {
     alone.emplace_back(std::vector<hydro::WaveComponent>{components[i]}, sea.depth(), 0.0);
@@ -369,9 +371,11 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
   return choose(hi);
 }
 
-// Levels of detail: 4, 8, ... 128 stations and one per group, each carrying a band of the components
-// (k ascending, in lanes of four for the SIMD sums): the cheapest choice whose estimated force, moment
-// and head errors are within tolerance (MeasureLevelErrors, CheapestLevels).
+// Levels of detail: 4 to 128 stations about 15 % apart, and one per group, each carrying a band of the
+// components (k ascending, in lanes of four for the SIMD sums): the cheapest choice whose estimated
+// force, moment and head errors are within tolerance (MeasureLevelErrors, CheapestLevels). The sizes
+// are a trade of compile time for speed (bench/chop_bench.cpp, Tp 1.5 s / 2 s chop): doubling from 4,
+// 53x / 65x; these 25, 62x / 81x, and 0.35 s to compile the default sea (3.3 s with 1,024 components).
 // `tolerance` in head where the wrench errors are measured, `strict_tolerance` on lanes the head alone
 // judges.
 WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea, double tolerance,
@@ -380,7 +384,7 @@ WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea
   const int groups = static_cast<int>(hydro::HullPressureIntegrator(m.hull_B, hydro::HullPressureIntegrator::kPerCluster).GroupCount());
   std::vector<hydro::WaveLevel> empty_levels;
   std::vector<int> stations;
-  for (int n : {4, 8, 16, 32, 64, 128}) {
+  for (int n : {4, 5, 6, 7, 8, 9, 10, 12, 14, 16, 18, 20, 24, 28, 32, 36, 40, 48, 56, 64, 72, 80, 96, 112, 128}) {
     if (n < groups) stations.push_back(n);
   }
   stations.push_back(groups);

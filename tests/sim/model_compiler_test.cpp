@@ -145,13 +145,13 @@ TEST(ModelCompiler, TheChosenWaveModelHoldsTheExactEvaluationOverARangeOfSeas) {
   // sim/model_compiler.cpp). Two checks away from rest, with the whole sea:
   // - the compiler's own measurement on 16 states (heave within Hs / 2, roll and pitch within 5 deg),
   //   relative to the waves' part of the exact force and moment. Bound: 1.5 times the 2 % the estimate
-  //   is held to. Measured (force, moment): Tp 1.5 s 0.6 %, 1.0 %; Tp 2 s 0.6 %, 0.9 %; Tp 3 s 0.4 %,
-  //   1.8 %; Tp 3 s with 256 components 0.2 %, 0.6 % (estimated 0.4 %, 0.8 %; 0.6 %, 1.6 %; 0.3 %, 1.8 %;
-  //   0.3 %, 1.2 %).
+  //   is held to. Measured (force, moment): Tp 1.5 s 1.7 %, 2.8 %; Tp 2 s 0.6 %, 1.5 %; Tp 3 s 0.4 %,
+  //   1.8 %; Tp 3 s with 256 components 0.4 %, 1.2 % (estimated 0.9 %, 1.9 %; 0.8 %, 1.7 %; 0.3 %, 1.8 %;
+  //   0.4 %, 1.7 %).
   // - the pressure wrench against PressureWrenchReference at 20 other states (heave +-3 cm, roll and
   //   pitch +-5 deg, any heading, times after the ramp), RMS of the difference over RMS of the exact
   //   wrench's fluctuation (as bench/chop_bench.cpp measures the runs). Bound: issue 13's 2 %.
-  //   Measured: 0.2 %, 0.7 %; 0.3 %, 0.7 %; 0.2 %, 0.4 %; 0.1 %, 0.3 %.
+  //   Measured: 0.4 %, 1.7 %; 0.4 %, 0.7 %; 0.2 %, 0.4 %; 0.2 %, 0.6 %.
   for (const auto& [tp, components] : std::vector<std::pair<double, int>>{{1.5, 64}, {2.0, 64}, {3.0, 64}, {3.0, 256}}) {
     const auto m = SwathInChop(tp, components);
     ASSERT_EQ(m->wave_method, "stations") << tp;

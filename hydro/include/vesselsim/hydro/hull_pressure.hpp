@@ -19,7 +19,7 @@
 //   Calm water: d = h = w . r + p_z with w the world down axis in body coordinates, exactly linear
 //   everywhere: the result equals clipping every triangle, to round-off.
 //   Waves: the wave field is expanded to second order (WaveExpansion) at stations on the hull, in levels
-//   of detail: each level is a set of stations (4, 8, 16, ... 128, or one per group) and carries a band
+//   of detail: each level is a set of stations (4 to 128 by k-means, or one per group) and carries a band
 //   of the components, the longer waves on fewer stations; a component is summed only where it has not
 //   decayed (e^{-kz}, ComponentBand). Each station's expansion becomes a quadratic in body coordinates,
 //   and a group of clusters adds those of its stations, one per level, into one quadratic depth
