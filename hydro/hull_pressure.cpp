@@ -328,10 +328,7 @@ void HullPressureIntegrator::MeasureRadii() {
     for (std::size_t c = grp.begin; c < grp.end; ++c) {
       double ac = 0;
       for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) {
-        const Triangle& t = triangles_[i];
-        const double edges = (t.r[1] - t.r[0]).norm() + (t.r[2] - t.r[1]).norm() + (t.r[0] - t.r[2]).norm();
-        ac += t.S.norm();
-        edge_length_ += t.S.norm() * edges / 3;
+        ac += triangles_[i].S.norm();
       }
       cluster_radius_ += ac * clusters_[c].half.norm();
       a += ac;
@@ -345,8 +342,20 @@ void HullPressureIntegrator::MeasureRadii() {
     group_radius_ /= area;
     station_radius_ /= area;
     cluster_radius_ /= area;
-    edge_length_ /= area;
   }
+}
+
+double HullPressureIntegrator::EdgeLength(const Pose& pose, double reach) const {
+  double sum = 0, area = 0;
+  for (const Triangle& t : triangles_) {
+    double top = -std::numeric_limits<double>::infinity();
+    for (const Vec3& r : t.r) top = std::max(top, (pose.R_NB * r + pose.p_NB_N).z());
+    if (top + reach <= 0) continue;
+    const double edges = (t.r[1] - t.r[0]).norm() + (t.r[2] - t.r[1]).norm() + (t.r[0] - t.r[2]).norm();
+    sum += t.S.norm() * edges / 3;
+    area += t.S.norm();
+  }
+  return area > 0 ? sum / area : 0.0;
 }
 
 HullPressureIntegrator::WetSums& HullPressureIntegrator::WetSums::operator+=(const WetSums& o) {

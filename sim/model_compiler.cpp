@@ -269,20 +269,7 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
   // coarse for the lane, the difference is as much the reference's as the model's (the quadratic heads
   // integrate closer to the truth than the interpolation, see ChooseFallback), and the head estimate
   // alone judges the lane, to the strict tolerance.
-  double edge = 0, edge_area = 0;
-  for (const auto& tri : m.hull_B.triangles) {
-    std::array<Vec3, 3> r;
-    double top = -std::numeric_limits<double>::infinity();
-    for (int c = 0; c < 3; ++c) {
-      r[c] = m.hull_B.vertices[static_cast<std::size_t>(tri[c])];
-      top = std::max(top, (m.equilibrium.pose.R_NB * r[c] + m.equilibrium.pose.p_NB_N).z());
-    }
-    if (top + sea.MaxElevation() <= 0) continue;
-    const double a = (r[1] - r[0]).cross(r[2] - r[0]).norm() / 2;
-    edge += a * ((r[1] - r[0]).norm() + (r[2] - r[1]).norm() + (r[0] - r[2]).norm()) / 3;
-    edge_area += a;
-  }
-  edge = edge_area > 0 ? edge / edge_area : 0.0;
+  const double edge = pressure.EdgeLength(m.equilibrium.pose, sea.MaxElevation());
   const auto reference_holds = [&](std::size_t i) {
     const double kl = components[std::min(components.size() - 1, (i / lanes + 1) * lanes - 1)].k * edge;
     return kl * kl / 8 <= 0.05;

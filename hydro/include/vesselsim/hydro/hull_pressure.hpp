@@ -40,6 +40,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -152,8 +153,10 @@ class HullPressureIntegrator {
   std::size_t ClusterCount() const { return clusters_.size(); }
   double ClusterRadius() const { return cluster_radius_; }
   std::size_t VertexCount() const { return vertices_B_.size(); }
-  // Area-weighted mean edge length [m]: the l of the per-vertex mode's interpolation error.
-  double EdgeLength() const { return edge_length_; }
+  // Area-weighted mean edge length [m]: the l of the per-vertex mode's interpolation error; of the
+  // triangles a crest `reach` above the mean level can reach in `pose`, or of all.
+  double EdgeLength(const Pose& pose, double reach) const;
+  double EdgeLength() const { return EdgeLength(Pose{}, std::numeric_limits<double>::infinity()); }
   std::size_t GroupCount() const { return groups_.size(); }
 
  private:
@@ -284,7 +287,7 @@ class HullPressureIntegrator {
   };
   std::vector<StationRun> runs_;
   void BuildRuns();
-  double station_radius_ = 0, group_radius_ = 0, cluster_radius_ = 0, edge_length_ = 0;
+  double station_radius_ = 0, group_radius_ = 0, cluster_radius_ = 0;
   bool per_vertex_ = false;   // waves: the field is summed at every vertex a crest can reach
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
   double deep_group_depth_ = 1e300;
