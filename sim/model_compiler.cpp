@@ -228,8 +228,7 @@ struct LevelErrors {
 // boat at rest, turned 90 deg, sunk Hs / 2 so that the water stands where the sea's crests raise it,
 // and heeled and trimmed 5 deg at 45 deg, off rest as the compiler's measurement on 16 states is),
 // its waves' exact force and moment on the hull (less the calm water's), and the difference of each
-// level's from it. Components of other frequencies do not
-// correlate over a run, so the squares add: the force error over the waves' force, RMS for RMS, is
+// level's from it. Components of other frequencies do not correlate over a run, so the squares add: the force error over the waves' force, RMS for RMS, is
 // sqrt(sum of the squared differences / sum of the squared forces), and so for the moment. The head
 // error is the sum of the components' (a LevelError)^2 / 2 over the tolerance in head, over every group
 // a crest can reach: the backstop for the highest crests, where the quadratics grow without bound on
@@ -243,7 +242,9 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
   e.force.assign(lane_count, std::vector<double>(level_count, 0.0));
   e.moment = e.head = e.force;
   const hydro::HullPressureIntegrator exact(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
-  std::vector<hydro::Pose> poses(4, m.equilibrium.pose);
+  constexpr std::size_t kPoses = 4;
+  std::array<hydro::Pose, kPoses> poses;
+  poses.fill(m.equilibrium.pose);
   poses[1].R_NB = hydro::RotationFromEuler(0, 0, base::kPi / 2) * poses[1].R_NB;
   poses[2].p_NB_N.z() += sea.SignificantHeight() / 2;
   poses[3].R_NB = hydro::RotationFromEuler(5 * base::kPi / 180, 5 * base::kPi / 180, base::kPi / 4) * poses[3].R_NB;
@@ -252,11 +253,11 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
   for (const auto& pose : poses) calm.push_back(exact.PressureWrench(pose, rho_g, hydro::CalmWater{}, 0.0));
   // exact_waves[component][pose x time]
   std::deque<hydro::LinearWaveField> alone;  // not movable
-  std::vector<std::array<hydro::Wrench, 8>> exact_waves(components.size());
+  std::vector<std::array<hydro::Wrench, 2 * kPoses>> exact_waves(components.size());
   double force2 = 0, moment2 = 0;
   for (std::size_t i = 0; i < components.size(); ++i) {
     alone.emplace_back(std::vector<hydro::WaveComponent>{components[i]}, sea.depth(), 0.0);
-    for (std::size_t s = 0; s < 2 * poses.size(); ++s) {
+    for (std::size_t s = 0; s < 2 * kPoses; ++s) {
       const double t = s % 2 == 0 ? 0.0 : base::kPi / 2 / components[i].omega;
       hydro::Wrench& w = exact_waves[i][s];
       w = exact.PressureWrench(poses[s / 2], rho_g, alone[i], t);
@@ -285,7 +286,7 @@ LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Mo
     bands[l] = {0, 1};  // the level alone carries the one component of each field `alone`
     pressure.SetBands(bands);
     for (std::size_t i = 0; i < components.size(); ++i) {
-      for (std::size_t s = 0; s < 2 * poses.size() && reference_holds(i); ++s) {
+      for (std::size_t s = 0; s < 2 * kPoses && reference_holds(i); ++s) {
         const double t = s % 2 == 0 ? 0.0 : base::kPi / 2 / components[i].omega;
         const hydro::Wrench w = pressure.PressureWrench(poses[s / 2], rho_g, alone[i], t, nullptr, &scratch);
         e.force[i / lanes][l] += (w.force_B - exact_waves[i][s].force_B).squaredNorm() / (force2 * wrench2);
