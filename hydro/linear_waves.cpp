@@ -119,7 +119,7 @@ LinearWaveField::LinearWaveField(std::vector<WaveComponent> components, double d
   for (std::size_t i = 0; i < components_.size(); ++i) {
     const WaveComponent& c = components_[i];
     const Constants& k = constants_[i];
-    entries.push_back({c.amplitude, c.omega, c.phase, k.kx, k.ky, c.k, k.cb, k.sb, k.bottom});
+    entries.push_back({c.amplitude, c.omega, c.phase, c.k, k.cb, k.sb, k.bottom});
   }
   table_ = detail::ComponentTable(entries);
 }

@@ -1,5 +1,6 @@
 #include "vesselsim/hydro/wave_sums.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vesselsim::hydro::detail {
@@ -25,34 +26,40 @@ struct ScalarMath {
 ComponentTable::ComponentTable(const std::vector<Entry>& entries) {
   const std::size_t lanes = ComponentArrays::kLanes;
   padded_ = (entries.size() + lanes - 1) / lanes * lanes;
-  columns_.assign(11 * padded_, 0.0);
+  columns_.assign(kColumns * padded_, 0.0);
+  deep_begin_ = 0;
   for (std::size_t i = 0; i < padded_; ++i) {
     double* column = columns_.data() + i;
     if (i >= entries.size()) {  // padding: a = 0 and profiles of 1, so every term is zero
-      column[9 * padded_] = column[10 * padded_] = 1.0;
+      column[11 * padded_] = column[12 * padded_] = 1.0;
       continue;
     }
     const Entry& e = entries[i];
-    const double values[11] = {e.a, e.omega, e.phase, e.kx, e.ky, e.k, e.cb, e.sb, e.bottom,
-                               1 / (1 + e.bottom), 1 / (1 - e.bottom)};
-    for (std::size_t j = 0; j < 11; ++j) column[j * padded_] = values[j];
+    const double ak = e.a * e.k, aw = e.a * e.omega;
+    const double values[kColumns] = {e.a,          e.omega, e.phase,  e.k,
+                                     e.cb,         e.sb,    ak,       ak * e.k,
+                                     aw,           aw * e.omega,      e.bottom,
+                                     1 / (1 + e.bottom), 1 / (1 - e.bottom)};
+    for (std::size_t j = 0; j < kColumns; ++j) column[j * padded_] = values[j];
+    if (e.bottom != 0) deep_begin_ = (i / lanes + 1) * lanes;
   }
 }
 
 ComponentArrays ComponentTable::View() const {
   const double* c = columns_.data();
   const std::size_t n = padded_;
-  return {c, c + n, c + 2 * n, c + 3 * n, c + 4 * n, c + 5 * n, c + 6 * n, c + 7 * n, c + 8 * n, c + 9 * n,
-          c + 10 * n, n};
+  return {c,          c + n,      c + 2 * n,  c + 3 * n, c + 4 * n, c + 5 * n, c + 6 * n, c + 7 * n, c + 8 * n,
+          c + 9 * n,  c + 10 * n, c + 11 * n, c + 12 * n, n,         deep_begin_};
 }
 
 ComponentArrays ComponentArrays::Slice(std::size_t begin, std::size_t end) const {
   ComponentArrays s = *this;
-  for (const double** column : {&s.a, &s.omega, &s.phase, &s.kx, &s.ky, &s.k, &s.cb, &s.sb, &s.bottom, &s.inv_c1,
-                                &s.inv_c2}) {
+  for (const double** column : {&s.a, &s.omega, &s.phase, &s.k, &s.cb, &s.sb, &s.ak, &s.akk, &s.aw, &s.aww,
+                                &s.bottom, &s.inv_c1, &s.inv_c2}) {
     *column += begin;
   }
   s.size = end - begin;
+  s.deep_begin = std::min(s.size, deep_begin > begin ? deep_begin - begin : 0);
   return s;
 }
 

@@ -2,64 +2,110 @@
 // vector-extension arithmetic) and its math M (M::SinCos(x, &s, &c), M::Exp(x), M::Load(p),
 // M::Broadcast(x), M::Sum(v), M::Cos(x)). Included by wave_sums.cpp and wave_sums_avx2.cpp only.
 //
-// Component i: theta = w t - kx x - ky y + phase, zeta = a cos(theta); below the mean level the head is
-// q = a cos(theta) ch(z) and the velocity a w (cs(z) cos(theta) along b, -ss(z) sin(theta) down), with
-// the depth profiles of linear_waves.hpp written with decaying exponentials (linear_waves.cpp).
+// Component i: theta = w t + phase - k (x cos b + y sin b), zeta = a cos(theta); below the mean level
+// the head is q = a cos(theta) ch(z) and the velocity a w (cs(z) cos(theta) along b, -ss(z) sin(theta)
+// down), with the depth profiles of linear_waves.hpp written with decaying exponentials (linear_waves.cpp).
+
+// The 22 sums of SumComponentsWith, one vector of lanes each.
+template <class V>
+struct LaneSums {
+  V z, zx, zy, zxx, zxy, zyy, q, qx, qy, qz, qxx, qxy, qyy, qxz, qyz, qzz, u, v, w, ut, vt, wt;
+};
+
+// Depth profiles ch, sh, cs, ss of linear_waves.cpp from ea = e^{-kz}; in deep water (kDeep: every
+// bottom term 0, every normalisation 1) all four are ea.
+template <bool kDeep, class V, class M>
+[[gnu::always_inline]] inline void Profiles(const ComponentArrays& c, std::size_t i, V ea, V* ch, V* sh, V* cs, V* ss) {
+  if constexpr (kDeep) {
+    *ch = *sh = *cs = *ss = ea;
+  } else {
+    const V eb = M::Load(c.bottom + i) / ea;
+    const V ic1 = M::Load(c.inv_c1 + i), ic2 = M::Load(c.inv_c2 + i);
+    *ch = (ea + eb) * ic1;
+    *sh = (ea - eb) * ic1;
+    *cs = (ea + eb) * ic2;
+    *ss = (ea - eb) * ic2;
+  }
+}
+
+// Components [begin, end) into the lane sums.
+template <bool kDeep, class V, class M>
+[[gnu::always_inline]] inline void AddComponents(const ComponentArrays& c, std::size_t begin, std::size_t end, V X,
+                                                 V Y, V Z, V T, LaneSums<V>& s) {
+  for (std::size_t i = begin; i < end; i += M::kWidth) {
+    const V a = M::Load(c.a + i), k = M::Load(c.k + i);
+    const V cb = M::Load(c.cb + i), sb = M::Load(c.sb + i);
+    const V cbcb = cb * cb, cbsb = cb * sb, sbsb = sb * sb;
+    const V theta = M::Load(c.omega + i) * T + M::Load(c.phase + i) - k * (cb * X + sb * Y);
+    V si, co;
+    M::SinCos(theta, &si, &co);
+    V ch, sh, cs, ss;
+    Profiles<kDeep, V, M>(c, i, M::Exp(-(k * Z)), &ch, &sh, &cs, &ss);
+    // zeta = a cos(theta): gradient a k dir sin(theta), Hessian -a k^2 dir dir^T cos(theta).
+    const V ak = M::Load(c.ak + i), akk = M::Load(c.akk + i);
+    const V akk_co = akk * co, ak_si = ak * si;
+    s.z += a * co;
+    s.zx += ak_si * cb;
+    s.zy += ak_si * sb;
+    s.zxx -= akk_co * cbcb;
+    s.zxy -= akk_co * cbsb;
+    s.zyy -= akk_co * sbsb;
+    // q = a cos(theta) ch(z), d ch/dz = -k sh, d sh/dz = -k ch.
+    const V akk_co_ch = akk_co * ch, ak_si_ch = ak_si * ch, akk_si_sh = akk * si * sh;
+    s.q += a * co * ch;
+    s.qx += ak_si_ch * cb;
+    s.qy += ak_si_ch * sb;
+    s.qz -= ak * co * sh;
+    s.qxx -= akk_co_ch * cbcb;
+    s.qxy -= akk_co_ch * cbsb;
+    s.qyy -= akk_co_ch * sbsb;
+    s.qxz -= akk_si_sh * cb;
+    s.qyz -= akk_si_sh * sb;
+    s.qzz += akk_co_ch;
+    // Orbital velocity and its time derivative (d cos(theta)/dt = -w sin(theta)).
+    const V aw = M::Load(c.aw + i), aww = M::Load(c.aww + i);
+    const V horizontal = aw * cs * co, horizontal_dt = -(aww * cs * si);
+    s.u += horizontal * cb;
+    s.v += horizontal * sb;
+    s.w -= aw * ss * si;
+    s.ut += horizontal_dt * cb;
+    s.vt += horizontal_dt * sb;
+    s.wt -= aww * ss * co;
+  }
+}
+
 template <class V, class M>
 WaveSums SumComponentsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
   const V zero = M::Broadcast(0.0);
-  V z = zero, zx = zero, zy = zero, zxx = zero, zxy = zero, zyy = zero;
-  V q = zero, qx = zero, qy = zero, qz = zero, qxx = zero, qxy = zero, qyy = zero, qxz = zero, qyz = zero,
-    qzz = zero;
-  V u = zero, v = zero, w = zero, ut = zero, vt = zero, wt = zero;
+  LaneSums<V> s{zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero,
+                zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero};
   const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
-  for (std::size_t i = 0; i < c.size; i += M::kWidth) {
-    const V a = M::Load(c.a + i), omega = M::Load(c.omega + i), k = M::Load(c.k + i);
-    const V cb = M::Load(c.cb + i), sb = M::Load(c.sb + i);
-    const V theta = omega * T - M::Load(c.kx + i) * X - M::Load(c.ky + i) * Y + M::Load(c.phase + i);
-    V si, co;
-    M::SinCos(theta, &si, &co);
-    const V ea = M::Exp(-(k * Z));
-    const V eb = M::Load(c.bottom + i) / ea;
-    const V ic1 = M::Load(c.inv_c1 + i), ic2 = M::Load(c.inv_c2 + i);
-    const V ch = (ea + eb) * ic1, sh = (ea - eb) * ic1, cs = (ea + eb) * ic2, ss = (ea - eb) * ic2;
-    // zeta = a cos(theta): gradient a k dir sin(theta), Hessian -a k^2 dir dir^T cos(theta).
-    const V ak = a * k, akk = ak * k;
-    const V akk_co = akk * co, ak_si = ak * si;
-    z += a * co;
-    zx += ak_si * cb;
-    zy += ak_si * sb;
-    zxx -= akk_co * cb * cb;
-    zxy -= akk_co * cb * sb;
-    zyy -= akk_co * sb * sb;
-    // q = a cos(theta) ch(z), d ch/dz = -k sh, d sh/dz = -k ch.
-    const V akk_co_ch = akk_co * ch, ak_si_ch = ak_si * ch, akk_si_sh = akk * si * sh;
-    q += a * co * ch;
-    qx += ak_si_ch * cb;
-    qy += ak_si_ch * sb;
-    qz -= ak * co * sh;
-    qxx -= akk_co_ch * cb * cb;
-    qxy -= akk_co_ch * cb * sb;
-    qyy -= akk_co_ch * sb * sb;
-    qxz -= akk_si_sh * cb;
-    qyz -= akk_si_sh * sb;
-    qzz += akk_co_ch;
-    // Orbital velocity and its time derivative (d cos(theta)/dt = -w sin(theta)).
-    const V aw = a * omega, aww = aw * omega;
-    const V horizontal = aw * cs * co, horizontal_dt = -(aww * cs * si);
-    u += horizontal * cb;
-    v += horizontal * sb;
-    w -= aw * ss * si;
-    ut += horizontal_dt * cb;
-    vt += horizontal_dt * sb;
-    wt -= aww * ss * co;
-  }
-  return {M::Sum(z),  M::Sum(zx),  M::Sum(zy),  M::Sum(zxx), M::Sum(zxy), M::Sum(zyy), M::Sum(q),  M::Sum(qx),
-          M::Sum(qy), M::Sum(qz),  M::Sum(qxx), M::Sum(qxy), M::Sum(qyy), M::Sum(qxz), M::Sum(qyz), M::Sum(qzz),
-          M::Sum(u),  M::Sum(v),   M::Sum(w),   M::Sum(ut),  M::Sum(vt),  M::Sum(wt)};
+  AddComponents<false, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s);
+  AddComponents<true, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s);
+  return {M::Sum(s.z),   M::Sum(s.zx),  M::Sum(s.zy),  M::Sum(s.zxx), M::Sum(s.zxy), M::Sum(s.zyy),
+          M::Sum(s.q),   M::Sum(s.qx),  M::Sum(s.qy),  M::Sum(s.qz),  M::Sum(s.qxx), M::Sum(s.qxy),
+          M::Sum(s.qyy), M::Sum(s.qxz), M::Sum(s.qyz), M::Sum(s.qzz), M::Sum(s.u),   M::Sum(s.v),
+          M::Sum(s.w),   M::Sum(s.ut),  M::Sum(s.vt),  M::Sum(s.wt)};
 }
 
 // zeta and q only, point by point (the hull pressure's per-vertex evaluation).
+template <bool kDeep, class V, class M>
+[[gnu::always_inline]] inline void AddHeads(const ComponentArrays& c, std::size_t begin, std::size_t end, V X, V Y,
+                                            V Z, V T, V& zs, V& qs) {
+  for (std::size_t i = begin; i < end; i += M::kWidth) {
+    const V k = M::Load(c.k + i);
+    const V theta = M::Load(c.omega + i) * T + M::Load(c.phase + i) - k * (M::Load(c.cb + i) * X + M::Load(c.sb + i) * Y);
+    const V ac = M::Load(c.a + i) * M::Cos(theta);
+    const V ea = M::Exp(-(k * Z));
+    zs += ac;
+    if constexpr (kDeep) {
+      qs += ac * ea;
+    } else {
+      qs += ac * ((ea + M::Load(c.bottom + i) / ea) * M::Load(c.inv_c1 + i));
+    }
+  }
+}
+
 template <class V, class M>
 void SumHeadsWith(const ComponentArrays& c, const double* x, const double* y, const double* zp, std::size_t n,
                   double t, double* zeta, double* q) {
@@ -67,15 +113,8 @@ void SumHeadsWith(const ComponentArrays& c, const double* x, const double* y, co
   for (std::size_t j = 0; j < n; ++j) {
     const V X = M::Broadcast(x[j]), Y = M::Broadcast(y[j]), Z = M::Broadcast(zp[j]);
     V zs = M::Broadcast(0.0), qs = M::Broadcast(0.0);
-    for (std::size_t i = 0; i < c.size; i += M::kWidth) {
-      const V theta =
-          M::Load(c.omega + i) * T - M::Load(c.kx + i) * X - M::Load(c.ky + i) * Y + M::Load(c.phase + i);
-      const V ac = M::Load(c.a + i) * M::Cos(theta);
-      const V ea = M::Exp(-(M::Load(c.k + i) * Z));
-      const V ch = (ea + M::Load(c.bottom + i) / ea) * M::Load(c.inv_c1 + i);
-      zs += ac;
-      qs += ac * ch;
-    }
+    AddHeads<false, V, M>(c, 0, c.deep_begin, X, Y, Z, T, zs, qs);
+    AddHeads<true, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, zs, qs);
     zeta[j] = M::Sum(zs);
     q[j] = M::Sum(qs);
   }

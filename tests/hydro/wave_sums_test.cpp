@@ -4,6 +4,7 @@
 // depth, above and below the mean level.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -62,6 +63,35 @@ TEST(WaveSums, SimdKernelEqualsTheScalarOneToRoundOff) {
       }
     }
   }
+}
+
+TEST(WaveSums, DeepComponentsLeaveTheBottomOutAndGiveThePlainSums) {
+  // In 1.5 m of water the longer components feel the bottom and the shorter ones (k h > 20) do not:
+  // the table's deep part starts on the first lane of those, and the kernel's two paths together give
+  // the field's plain per-component loops (linear_waves.cpp), within round-off.
+  SeaSpec sea;
+  sea.hs = 0.1;
+  sea.tp = 1.5;
+  sea.spreading = 4;
+  sea.components = 64;
+  const double depth = 1.5;
+  const LinearWaveField field(DrawSea(sea, depth, 9.81), depth, 0.0);
+  const detail::ComponentArrays c = field.table().View();
+  ASSERT_GT(c.deep_begin, 0u);
+  ASSERT_LT(c.deep_begin, c.size);
+  EXPECT_EQ(c.deep_begin % detail::ComponentArrays::kLanes, 0u);
+  EXPECT_GT(*std::max_element(c.bottom + c.deep_begin - detail::ComponentArrays::kLanes, c.bottom + c.deep_begin), 0.0);
+  for (std::size_t i = c.deep_begin; i < c.size; ++i) EXPECT_EQ(c.bottom[i], 0.0) << i;
+  const Vec3 at(0.4, -0.7, 0.12);
+  const double t = 31.7;
+  const detail::WaveSums s = detail::SumComponents(c, at.x(), at.y(), at.z(), t);
+  EXPECT_NEAR(s.z, field.Elevation(at.x(), at.y(), t), 1e-13);
+  EXPECT_NEAR(s.q, field.DynamicHead(at, t), 1e-13);
+  EXPECT_NEAR((Vec3(s.u, s.v, s.w) - field.Velocity(at, t)).norm(), 0.0, 1e-13);
+  // A slice that starts inside the deep part has no finite-depth lanes.
+  const std::size_t lanes = detail::ComponentArrays::kLanes;
+  EXPECT_EQ(c.Slice(c.deep_begin + lanes, c.size).deep_begin, 0u);
+  EXPECT_EQ(c.Slice(0, c.deep_begin).deep_begin, c.deep_begin);
 }
 
 TEST(WaveSums, PaddingAddsNothing) {

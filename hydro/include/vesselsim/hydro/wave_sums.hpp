@@ -13,13 +13,19 @@
 
 namespace vesselsim::hydro::detail {
 
-// Per component (padded with zero-amplitude entries to a multiple of kLanes): a, w, phase, the
-// wave-number components kx = k cos b, ky = k sin b, k, cos b, sin b, e^{-2kh} (0 in deep water) and
-// the normalisations 1 / (1 + e^{-2kh}), 1 / (1 - e^{-2kh}) of the depth profiles.
+// Per component (padded with zero-amplitude entries to a multiple of kLanes): a, w, phase, k, cos b,
+// sin b, the weights a k, a k^2, a w, a w^2 of the sums' terms, e^{-2kh} (0 in deep water) and the
+// normalisations 1 / (1 + e^{-2kh}), 1 / (1 - e^{-2kh}) of the depth profiles. The kernel is bound by
+// its arithmetic, so what is the same at every point is tabulated; but each station streams the whole
+// band, so the table stays within the 32 KiB level-1 cache up to 256 components (bench/chop_bench.cpp:
+// with cos^2 b, cos b sin b, sin^2 b, kx and ky tabulated too, 256 components ran 30 % slower).
+// From `deep_begin` on (a lane boundary; the components ascend in k) every e^{-2kh} is 0, and the
+// kernel leaves the bottom out of the depth profiles there: the same sums, without a division.
 struct ComponentArrays {
   static constexpr std::size_t kLanes = 4;
-  const double *a, *omega, *phase, *kx, *ky, *k, *cb, *sb, *bottom, *inv_c1, *inv_c2;
-  std::size_t size;  // a multiple of kLanes
+  const double *a, *omega, *phase, *k, *cb, *sb, *ak, *akk, *aw, *aww, *bottom, *inv_c1, *inv_c2;
+  std::size_t size;        // a multiple of kLanes
+  std::size_t deep_begin;  // at most size
 
   // Components [begin, end) alone: both multiples of kLanes (end may be the padded size).
   ComponentArrays Slice(std::size_t begin, std::size_t end) const;
@@ -29,15 +35,16 @@ struct ComponentArrays {
 class ComponentTable {
  public:
   struct Entry {
-    double a, omega, phase, kx, ky, k, cb, sb, bottom;
+    double a, omega, phase, k, cb, sb, bottom;
   };
   ComponentTable() = default;
   explicit ComponentTable(const std::vector<Entry>& entries);
   ComponentArrays View() const;
 
  private:
-  std::vector<double> columns_;  // eleven columns of padded_ entries
-  std::size_t padded_ = 0;
+  static constexpr std::size_t kColumns = 13;
+  std::vector<double> columns_;  // kColumns columns of padded_ entries
+  std::size_t padded_ = 0, deep_begin_ = 0;
 };
 
 struct WaveSums {
