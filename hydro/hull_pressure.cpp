@@ -770,7 +770,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Po
   // The exact field and its gradient at a box's centre, for seas whose shortest waves are short for the
   // hull's groups.
   const auto exact_at = [&](const Vec3& centre_B) {
-    return Linearise(waves.Expand(pose.R_NB * centre_B + pose.p_NB_N, t), centre_B, pose);
+    return Linearise(waves.ExpandToFirstOrder(pose.R_NB * centre_B + pose.p_NB_N, t), centre_B, pose);
   };
   WetSums unused;
   {

@@ -221,6 +221,18 @@ WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const Compone
   return e;
 }
 
+WaveExpansion LinearWaveField::ExpandToFirstOrder(const Vec3& p, double t) const {
+  const detail::WaveGradients s = detail::SumGradients(table_.View(), p.x(), p.y(), p.z(), t);
+  const double r = Ramp(t);
+  WaveExpansion e;
+  e.origin = p;
+  e.elevation = r * s.z;
+  e.elevation_gradient = r * Eigen::Vector2d(s.zx, s.zy);
+  e.head = r * s.q;
+  e.head_gradient = r * Vec3(s.qx, s.qy, s.qz);
+  return e;
+}
+
 void LinearWaveField::Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
                             double* q) const {
   detail::SumHeads(table_.View(), x, y, z, n, t, zeta, q);

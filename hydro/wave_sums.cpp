@@ -67,6 +67,10 @@ WaveSums SumComponentsScalar(const ComponentArrays& c, double x, double y, doubl
   return SumComponentsWith<double, ScalarMath>(c, x, y, z, t);
 }
 
+WaveGradients SumGradientsScalar(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumGradientsWith<double, ScalarMath>(c, x, y, z, t);
+}
+
 void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                     double t, double* zeta, double* q) {
   SumHeadsWith<double, ScalarMath>(c, x, y, z, n, t, zeta, q);
@@ -76,6 +80,9 @@ void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, 
 bool HaveSimdWaveSums() { return false; }
 WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
   return SumComponentsScalar(c, x, y, z, t);
+}
+WaveGradients SumGradientsAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumGradientsScalar(c, x, y, z, t);
 }
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                   double t, double* zeta, double* q) {
@@ -90,6 +97,10 @@ bool HaveSimdWaveSums() {
 
 WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, double t) {
   return HaveSimdWaveSums() ? SumComponentsAvx2(c, x, y, z, t) : SumComponentsScalar(c, x, y, z, t);
+}
+
+WaveGradients SumGradients(const ComponentArrays& c, double x, double y, double z, double t) {
+  return HaveSimdWaveSums() ? SumGradientsAvx2(c, x, y, z, t) : SumGradientsScalar(c, x, y, z, t);
 }
 
 void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,

@@ -88,6 +88,44 @@ WaveSums SumComponentsWith(const ComponentArrays& c, double x, double y, double 
           M::Sum(s.w),   M::Sum(s.ut),  M::Sum(s.vt),  M::Sum(s.wt)};
 }
 
+// zeta and q with their gradients alone: the first-order model of the per-cluster fallback.
+template <class V>
+struct LaneGradients {
+  V z, zx, zy, q, qx, qy, qz;
+};
+
+template <bool kDeep, class V, class M>
+[[gnu::always_inline]] inline void AddGradients(const ComponentArrays& c, std::size_t begin, std::size_t end, V X,
+                                                V Y, V Z, V T, LaneGradients<V>& s) {
+  for (std::size_t i = begin; i < end; i += M::kWidth) {
+    const V a = M::Load(c.a + i), k = M::Load(c.k + i), ak = M::Load(c.ak + i);
+    const V cb = M::Load(c.cb + i), sb = M::Load(c.sb + i);
+    const V theta = M::Load(c.omega + i) * T + M::Load(c.phase + i) - k * (cb * X + sb * Y);
+    V si, co;
+    M::SinCos(theta, &si, &co);
+    V ch, sh, cs, ss;
+    Profiles<kDeep, V, M>(c, i, M::Exp(-(k * Z)), &ch, &sh, &cs, &ss);
+    const V ak_si = ak * si, ak_si_ch = ak_si * ch;
+    s.z += a * co;
+    s.zx += ak_si * cb;
+    s.zy += ak_si * sb;
+    s.q += a * co * ch;
+    s.qx += ak_si_ch * cb;
+    s.qy += ak_si_ch * sb;
+    s.qz -= ak * co * sh;
+  }
+}
+
+template <class V, class M>
+WaveGradients SumGradientsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
+  const V zero = M::Broadcast(0.0);
+  LaneGradients<V> s{zero, zero, zero, zero, zero, zero, zero};
+  const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
+  AddGradients<false, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s);
+  AddGradients<true, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s);
+  return {M::Sum(s.z), M::Sum(s.zx), M::Sum(s.zy), M::Sum(s.q), M::Sum(s.qx), M::Sum(s.qy), M::Sum(s.qz)};
+}
+
 // zeta and q only, point by point (the hull pressure's per-vertex evaluation).
 template <bool kDeep, class V, class M>
 [[gnu::always_inline]] inline void AddHeads(const ComponentArrays& c, std::size_t begin, std::size_t end, V X, V Y,

@@ -127,6 +127,14 @@ TEST(LinearWaves, ExpansionMatchesTheFieldToSecondOrder) {
   EXPECT_NEAR(e.elevation, sea.Elevation(at.x(), at.y(), 12.3), 1e-12);
   EXPECT_NEAR(e.head, sea.DynamicHead(at, 12.3), 1e-12);
   EXPECT_NEAR((e.velocity - sea.Velocity(at, 12.3)).norm(), 0.0, 1e-12);
+  // The first-order model is the same expansion without its second derivatives and velocities.
+  const WaveExpansion first = sea.ExpandToFirstOrder(at, 12.3);
+  EXPECT_NEAR(first.elevation, e.elevation, 1e-13);
+  EXPECT_NEAR((first.elevation_gradient - e.elevation_gradient).norm(), 0.0, 1e-13);
+  EXPECT_NEAR(first.head, e.head, 1e-13);
+  EXPECT_NEAR((first.head_gradient - e.head_gradient).norm(), 0.0, 1e-13);
+  EXPECT_EQ(first.head_hessian, Mat3::Zero());
+  EXPECT_EQ(first.velocity, Vec3::Zero());
   // A step h away the quadratic model is off by O(h^3).
   for (double h : {0.02, 0.01}) {
     const Vec3 p = at + Vec3(h, -h, 0.5 * h);

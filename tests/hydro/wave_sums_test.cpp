@@ -1,7 +1,7 @@
-// The two builds of the wave-component sums (hydro/wave_sums.hpp) against each other, and the table's
-// padding: the AVX2 kernel with SLEEF's vector sin/cos/exp must give the scalar kernel's sums to
-// round-off, for any number of components (a multiple of the lane width or not), in deep and finite
-// depth, above and below the mean level.
+// The two builds of the wave-component sums (hydro/wave_sums.hpp) against each other, the first-order
+// and the heads kernels against the full one, and the table's padding: the AVX2 kernel with SLEEF's
+// vector sin/cos/exp must give the scalar kernel's sums to round-off, for any number of components (a
+// multiple of the lane width or not), in deep and finite depth, above and below the mean level.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,6 +48,16 @@ TEST(WaveSums, SimdKernelEqualsTheScalarOneToRoundOff) {
         const auto simd = Fields(detail::SumComponentsAvx2(table.View(), x, y, z, t));
         for (std::size_t f = 0; f < scalar.size(); ++f) {
           EXPECT_NEAR(simd[f], scalar[f], 1e-13 * scale) << "n " << n << " depth " << depth << " sum " << f;
+        }
+        // The first-order kernel is the full kernel's elevation, head and their gradients.
+        const detail::WaveGradients first[2] = {detail::SumGradientsScalar(table.View(), x, y, z, t),
+                                                detail::SumGradientsAvx2(table.View(), x, y, z, t)};
+        for (const detail::WaveGradients& g : first) {
+          const double gradient_fields[7] = {g.z, g.zx, g.zy, g.q, g.qx, g.qy, g.qz};
+          const std::size_t in_full[7] = {0, 1, 2, 6, 7, 8, 9};
+          for (std::size_t f = 0; f < 7; ++f) {
+            EXPECT_NEAR(gradient_fields[f], scalar[in_full[f]], 1e-13 * scale) << "n " << n << " gradient sum " << f;
+          }
         }
         double zeta[2], q[2];
         double zeta_simd[2], q_simd[2];

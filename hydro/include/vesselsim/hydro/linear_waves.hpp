@@ -67,6 +67,7 @@ class LinearWaveField final : public WaveField {
   Vec3 Velocity(const Vec3& p_N, double t) const override;
   WaveExpansion Expand(const Vec3& p_N, double t) const override;
   WaveExpansion ExpandBand(const Vec3& p_N, double t, const ComponentBand& band) const override;
+  WaveExpansion ExpandToFirstOrder(const Vec3& p_N, double t) const override;
   void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
              double* q) const override;
   double MaxElevation() const override { return max_elevation_; }

@@ -60,6 +60,10 @@ class WaveField {
   virtual WaveExpansion Expand(const Vec3& p_N, double t) const = 0;
   // The same, of a band of the components alone; by default (a field without components) of all.
   virtual WaveExpansion ExpandBand(const Vec3& p_N, double t, const ComponentBand&) const { return Expand(p_N, t); }
+  // The elevation and the head with their gradients alone, the Hessians, velocity and acceleration
+  // left zero: the first-order model the per-cluster fallback linearises (hull_pressure.hpp), cheaper
+  // than Expand for a field of many components; by default Expand's.
+  virtual WaveExpansion ExpandToFirstOrder(const Vec3& p_N, double t) const { return Expand(p_N, t); }
   // zeta at (x_j, y_j) and q at (x_j, y_j, z_j) for n NED points at once: by default point by point
   // through Elevation and DynamicHead; a field of many components does it faster.
   virtual void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,

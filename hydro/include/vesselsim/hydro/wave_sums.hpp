@@ -53,8 +53,14 @@ struct WaveSums {
   double u, v, w, ut, vt, wt;                                // orbital velocity (NED) and its rate
 };
 
+// The elevation and the dynamic head with their gradients alone: a third of WaveSums' arithmetic.
+struct WaveGradients {
+  double z, zx, zy, q, qx, qy, qz;
+};
+
 // At NED point (x, y, z) and time t, without the ramp.
 WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, double t);
+WaveGradients SumGradients(const ComponentArrays& c, double x, double y, double z, double t);
 // The elevation zeta at (x_j, y_j) and the dynamic head q at (x_j, y_j, z_j) of n points, without the
 // ramp: what the hull pressure needs at every vertex in seas too short for expansions.
 void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,
@@ -63,6 +69,8 @@ void SumHeads(const ComponentArrays& c, const double* x, const double* y, const 
 bool HaveSimdWaveSums();  // the CPU and the build have the AVX2 kernels
 WaveSums SumComponentsScalar(const ComponentArrays& c, double x, double y, double z, double t);
 WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double z, double t);
+WaveGradients SumGradientsScalar(const ComponentArrays& c, double x, double y, double z, double t);
+WaveGradients SumGradientsAvx2(const ComponentArrays& c, double x, double y, double z, double t);
 void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                     double t, double* zeta, double* q);
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
