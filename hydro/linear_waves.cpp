@@ -181,6 +181,21 @@ Vec3 LinearWaveField::Velocity(const Vec3& p, double t) const {
   return Ramp(t) * v;
 }
 
+namespace {
+// The elevation and the head with their gradients about p from the sums (WaveSums or WaveGradients),
+// times the ramp r; the rest left zero.
+template <class Sums>
+WaveExpansion FirstOrderExpansion(const Vec3& p, const Sums& s, double r) {
+  WaveExpansion e;
+  e.origin = p;
+  e.elevation = r * s.z;
+  e.elevation_gradient = r * Eigen::Vector2d(s.zx, s.zy);
+  e.head = r * s.q;
+  e.head_gradient = r * Vec3(s.qx, s.qy, s.qz);
+  return e;
+}
+}  // namespace
+
 WaveExpansion LinearWaveField::Expand(const Vec3& p, double t) const { return ExpandBand(p, t, ComponentBand{}); }
 
 WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const ComponentBand& band) const {
@@ -207,13 +222,8 @@ WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const Compone
   end = (end + lanes - 1) / lanes * lanes;  // at most the band's end, or the padding after the last
   const detail::WaveSums s = detail::SumComponents(all.Slice(begin, end), p.x(), p.y(), p.z(), t);
   const double r = Ramp(t);
-  WaveExpansion e;
-  e.origin = p;
-  e.elevation = r * s.z;
-  e.elevation_gradient = r * Eigen::Vector2d(s.zx, s.zy);
+  WaveExpansion e = FirstOrderExpansion(p, s, r);
   e.elevation_hessian << r * s.zxx, r * s.zxy, r * s.zxy, r * s.zyy;
-  e.head = r * s.q;
-  e.head_gradient = r * Vec3(s.qx, s.qy, s.qz);
   e.head_hessian << s.qxx, s.qxy, s.qxz, s.qxy, s.qyy, s.qyz, s.qxz, s.qyz, s.qzz;
   e.head_hessian *= r;
   e.velocity = r * Vec3(s.u, s.v, s.w);
@@ -222,15 +232,7 @@ WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const Compone
 }
 
 WaveExpansion LinearWaveField::ExpandToFirstOrder(const Vec3& p, double t) const {
-  const detail::WaveGradients s = detail::SumGradients(table_.View(), p.x(), p.y(), p.z(), t);
-  const double r = Ramp(t);
-  WaveExpansion e;
-  e.origin = p;
-  e.elevation = r * s.z;
-  e.elevation_gradient = r * Eigen::Vector2d(s.zx, s.zy);
-  e.head = r * s.q;
-  e.head_gradient = r * Vec3(s.qx, s.qy, s.qz);
-  return e;
+  return FirstOrderExpansion(p, detail::SumGradients(table_.View(), p.x(), p.y(), p.z(), t), Ramp(t));
 }
 
 void LinearWaveField::Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,

@@ -27,7 +27,6 @@ ComponentTable::ComponentTable(const std::vector<Entry>& entries) {
   const std::size_t lanes = ComponentArrays::kLanes;
   padded_ = (entries.size() + lanes - 1) / lanes * lanes;
   columns_.assign(kColumns * padded_, 0.0);
-  deep_begin_ = 0;
   for (std::size_t i = 0; i < padded_; ++i) {
     double* column = columns_.data() + i;
     if (i >= entries.size()) {  // padding: a = 0 and profiles of 1, so every term is zero

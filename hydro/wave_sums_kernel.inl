@@ -6,11 +6,17 @@
 // the head is q = a cos(theta) ch(z) and the velocity a w (cs(z) cos(theta) along b, -ss(z) sin(theta)
 // down), with the depth profiles of linear_waves.hpp written with decaying exponentials (linear_waves.cpp).
 
-// The 22 sums of SumComponentsWith, one vector of lanes each.
+// The 22 sums of SumComponentsWith, one vector of lanes each (SumGradientsWith reads seven of them).
 template <class V>
 struct LaneSums {
   V z, zx, zy, zxx, zxy, zyy, q, qx, qy, qz, qxx, qxy, qyy, qxz, qyz, qzz, u, v, w, ut, vt, wt;
 };
+
+// The phase theta of components [i, i + kWidth) at (X, Y) and time T.
+template <class V, class M>
+[[gnu::always_inline]] inline V Phase(const ComponentArrays& c, std::size_t i, V k, V cb, V sb, V X, V Y, V T) {
+  return M::Load(c.omega + i) * T + M::Load(c.phase + i) - k * (cb * X + sb * Y);
+}
 
 // Depth profiles ch, sh, cs, ss of linear_waves.cpp from ea = e^{-kz}; in deep water (kDeep: every
 // bottom term 0, every normalisation 1) all four are ea.
@@ -28,83 +34,21 @@ template <bool kDeep, class V, class M>
   }
 }
 
-// Components [begin, end) into the lane sums.
-template <bool kDeep, class V, class M>
+// Components [begin, end) into the lane sums: the elevation, the head and their gradients, and with
+// kSecondOrder their Hessians and the orbital velocity and its rate as well.
+template <bool kDeep, bool kSecondOrder, class V, class M>
 [[gnu::always_inline]] inline void AddComponents(const ComponentArrays& c, std::size_t begin, std::size_t end, V X,
                                                  V Y, V Z, V T, LaneSums<V>& s) {
   for (std::size_t i = begin; i < end; i += M::kWidth) {
     const V a = M::Load(c.a + i), k = M::Load(c.k + i);
     const V cb = M::Load(c.cb + i), sb = M::Load(c.sb + i);
-    const V cbcb = cb * cb, cbsb = cb * sb, sbsb = sb * sb;
-    const V theta = M::Load(c.omega + i) * T + M::Load(c.phase + i) - k * (cb * X + sb * Y);
     V si, co;
-    M::SinCos(theta, &si, &co);
+    M::SinCos(Phase<V, M>(c, i, k, cb, sb, X, Y, T), &si, &co);
     V ch, sh, cs, ss;
     Profiles<kDeep, V, M>(c, i, M::Exp(-(k * Z)), &ch, &sh, &cs, &ss);
     // zeta = a cos(theta): gradient a k dir sin(theta), Hessian -a k^2 dir dir^T cos(theta).
-    const V ak = M::Load(c.ak + i), akk = M::Load(c.akk + i);
-    const V akk_co = akk * co, ak_si = ak * si;
-    s.z += a * co;
-    s.zx += ak_si * cb;
-    s.zy += ak_si * sb;
-    s.zxx -= akk_co * cbcb;
-    s.zxy -= akk_co * cbsb;
-    s.zyy -= akk_co * sbsb;
     // q = a cos(theta) ch(z), d ch/dz = -k sh, d sh/dz = -k ch.
-    const V akk_co_ch = akk_co * ch, ak_si_ch = ak_si * ch, akk_si_sh = akk * si * sh;
-    s.q += a * co * ch;
-    s.qx += ak_si_ch * cb;
-    s.qy += ak_si_ch * sb;
-    s.qz -= ak * co * sh;
-    s.qxx -= akk_co_ch * cbcb;
-    s.qxy -= akk_co_ch * cbsb;
-    s.qyy -= akk_co_ch * sbsb;
-    s.qxz -= akk_si_sh * cb;
-    s.qyz -= akk_si_sh * sb;
-    s.qzz += akk_co_ch;
-    // Orbital velocity and its time derivative (d cos(theta)/dt = -w sin(theta)).
-    const V aw = M::Load(c.aw + i), aww = M::Load(c.aww + i);
-    const V horizontal = aw * cs * co, horizontal_dt = -(aww * cs * si);
-    s.u += horizontal * cb;
-    s.v += horizontal * sb;
-    s.w -= aw * ss * si;
-    s.ut += horizontal_dt * cb;
-    s.vt += horizontal_dt * sb;
-    s.wt -= aww * ss * co;
-  }
-}
-
-template <class V, class M>
-WaveSums SumComponentsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
-  const V zero = M::Broadcast(0.0);
-  LaneSums<V> s{zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero,
-                zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero};
-  const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
-  AddComponents<false, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s);
-  AddComponents<true, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s);
-  return {M::Sum(s.z),   M::Sum(s.zx),  M::Sum(s.zy),  M::Sum(s.zxx), M::Sum(s.zxy), M::Sum(s.zyy),
-          M::Sum(s.q),   M::Sum(s.qx),  M::Sum(s.qy),  M::Sum(s.qz),  M::Sum(s.qxx), M::Sum(s.qxy),
-          M::Sum(s.qyy), M::Sum(s.qxz), M::Sum(s.qyz), M::Sum(s.qzz), M::Sum(s.u),   M::Sum(s.v),
-          M::Sum(s.w),   M::Sum(s.ut),  M::Sum(s.vt),  M::Sum(s.wt)};
-}
-
-// zeta and q with their gradients alone: the first-order model of the per-cluster fallback.
-template <class V>
-struct LaneGradients {
-  V z, zx, zy, q, qx, qy, qz;
-};
-
-template <bool kDeep, class V, class M>
-[[gnu::always_inline]] inline void AddGradients(const ComponentArrays& c, std::size_t begin, std::size_t end, V X,
-                                                V Y, V Z, V T, LaneGradients<V>& s) {
-  for (std::size_t i = begin; i < end; i += M::kWidth) {
-    const V a = M::Load(c.a + i), k = M::Load(c.k + i), ak = M::Load(c.ak + i);
-    const V cb = M::Load(c.cb + i), sb = M::Load(c.sb + i);
-    const V theta = M::Load(c.omega + i) * T + M::Load(c.phase + i) - k * (cb * X + sb * Y);
-    V si, co;
-    M::SinCos(theta, &si, &co);
-    V ch, sh, cs, ss;
-    Profiles<kDeep, V, M>(c, i, M::Exp(-(k * Z)), &ch, &sh, &cs, &ss);
+    const V ak = M::Load(c.ak + i);
     const V ak_si = ak * si, ak_si_ch = ak_si * ch;
     s.z += a * co;
     s.zx += ak_si * cb;
@@ -113,34 +57,71 @@ template <bool kDeep, class V, class M>
     s.qx += ak_si_ch * cb;
     s.qy += ak_si_ch * sb;
     s.qz -= ak * co * sh;
+    if constexpr (kSecondOrder) {
+      const V cbcb = cb * cb, cbsb = cb * sb, sbsb = sb * sb;
+      const V akk = M::Load(c.akk + i);
+      const V akk_co = akk * co, akk_co_ch = akk_co * ch, akk_si_sh = akk * si * sh;
+      s.zxx -= akk_co * cbcb;
+      s.zxy -= akk_co * cbsb;
+      s.zyy -= akk_co * sbsb;
+      s.qxx -= akk_co_ch * cbcb;
+      s.qxy -= akk_co_ch * cbsb;
+      s.qyy -= akk_co_ch * sbsb;
+      s.qxz -= akk_si_sh * cb;
+      s.qyz -= akk_si_sh * sb;
+      s.qzz += akk_co_ch;
+      // Orbital velocity and its time derivative (d cos(theta)/dt = -w sin(theta)).
+      const V aw = M::Load(c.aw + i), aww = M::Load(c.aww + i);
+      const V horizontal = aw * cs * co, horizontal_dt = -(aww * cs * si);
+      s.u += horizontal * cb;
+      s.v += horizontal * sb;
+      s.w -= aw * ss * si;
+      s.ut += horizontal_dt * cb;
+      s.vt += horizontal_dt * sb;
+      s.wt -= aww * ss * co;
+    }
   }
 }
 
+// All components, the finite-depth lanes and then the deep ones.
+template <bool kSecondOrder, class V, class M>
+LaneSums<V> AddAllComponents(const ComponentArrays& c, double x, double y, double zp, double t) {
+  const V zero = M::Broadcast(0.0);
+  LaneSums<V> s{zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero,
+                zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero};
+  const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
+  AddComponents<false, kSecondOrder, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s);
+  AddComponents<true, kSecondOrder, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s);
+  return s;
+}
+
+template <class V, class M>
+WaveSums SumComponentsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
+  const LaneSums<V> s = AddAllComponents<true, V, M>(c, x, y, zp, t);
+  return {M::Sum(s.z),   M::Sum(s.zx),  M::Sum(s.zy),  M::Sum(s.zxx), M::Sum(s.zxy), M::Sum(s.zyy),
+          M::Sum(s.q),   M::Sum(s.qx),  M::Sum(s.qy),  M::Sum(s.qz),  M::Sum(s.qxx), M::Sum(s.qxy),
+          M::Sum(s.qyy), M::Sum(s.qxz), M::Sum(s.qyz), M::Sum(s.qzz), M::Sum(s.u),   M::Sum(s.v),
+          M::Sum(s.w),   M::Sum(s.ut),  M::Sum(s.vt),  M::Sum(s.wt)};
+}
+
+// zeta and q with their gradients alone: the first-order model of the per-cluster fallback.
 template <class V, class M>
 WaveGradients SumGradientsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
-  const V zero = M::Broadcast(0.0);
-  LaneGradients<V> s{zero, zero, zero, zero, zero, zero, zero};
-  const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
-  AddGradients<false, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s);
-  AddGradients<true, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s);
+  const LaneSums<V> s = AddAllComponents<false, V, M>(c, x, y, zp, t);
   return {M::Sum(s.z), M::Sum(s.zx), M::Sum(s.zy), M::Sum(s.q), M::Sum(s.qx), M::Sum(s.qy), M::Sum(s.qz)};
 }
 
-// zeta and q only, point by point (the hull pressure's per-vertex evaluation).
+// zeta and q only, point by point (the hull pressure's per-vertex evaluation), with cos alone.
 template <bool kDeep, class V, class M>
 [[gnu::always_inline]] inline void AddHeads(const ComponentArrays& c, std::size_t begin, std::size_t end, V X, V Y,
                                             V Z, V T, V& zs, V& qs) {
   for (std::size_t i = begin; i < end; i += M::kWidth) {
     const V k = M::Load(c.k + i);
-    const V theta = M::Load(c.omega + i) * T + M::Load(c.phase + i) - k * (M::Load(c.cb + i) * X + M::Load(c.sb + i) * Y);
-    const V ac = M::Load(c.a + i) * M::Cos(theta);
-    const V ea = M::Exp(-(k * Z));
+    const V ac = M::Load(c.a + i) * M::Cos(Phase<V, M>(c, i, k, M::Load(c.cb + i), M::Load(c.sb + i), X, Y, T));
+    V ch, sh, cs, ss;
+    Profiles<kDeep, V, M>(c, i, M::Exp(-(k * Z)), &ch, &sh, &cs, &ss);
     zs += ac;
-    if constexpr (kDeep) {
-      qs += ac * ea;
-    } else {
-      qs += ac * ((ea + M::Load(c.bottom + i) / ea) * M::Load(c.inv_c1 + i));
-    }
+    qs += ac * ch;
   }
 }
 

@@ -228,11 +228,12 @@ struct LevelErrors {
 // boat at rest, turned 90 deg, sunk Hs / 2 so that the water stands where the sea's crests raise it,
 // and heeled and trimmed 5 deg at 45 deg, off rest as the compiler's measurement on 16 states is),
 // its waves' exact force and moment on the hull (less the calm water's), and the difference of each
-// level's from it. Components of other frequencies do not correlate over a run, so the squares add: the force error over the waves' force, RMS for RMS, is
-// sqrt(sum of the squared differences / sum of the squared forces), and so for the moment. The head
-// error is the sum of the components' (a LevelError)^2 / 2 over the tolerance in head, over every group
-// a crest can reach: the backstop for the highest crests, where the quadratics grow without bound on
-// waves short for their stations (Tp 1 s on the default SWATH, which capsizes without it).
+// level's from it. Components of other frequencies do not correlate over a run, so the squares add:
+// the force error over the waves' force, RMS for RMS, is sqrt(sum of the squared differences / sum of
+// the squared forces), and so for the moment. The head error is the sum of the components'
+// (a LevelError)^2 / 2 over the tolerance in head, over every group a crest can reach: the backstop for
+// the highest crests, where the quadratics grow without bound on waves short for their stations (Tp 1 s
+// on the default SWATH, which capsizes without it).
 LevelErrors MeasureLevelErrors(hydro::HullPressureIntegrator& pressure, const Model& m, const hydro::LinearWaveField& sea,
                                double head_tolerance, double strict_head_tolerance) {
   const auto& components = sea.components();

@@ -53,7 +53,7 @@ struct WaveSums {
   double u, v, w, ut, vt, wt;                                // orbital velocity (NED) and its rate
 };
 
-// The elevation and the dynamic head with their gradients alone: a third of WaveSums' arithmetic.
+// The elevation and the dynamic head with their gradients alone: 7 of WaveSums' 22 sums.
 struct WaveGradients {
   double z, zx, zy, q, qx, qy, qz;
 };
