@@ -59,7 +59,7 @@ void BM_Chop(benchmark::State& bench) {
   const sim::State start = s;
   std::int64_t steps = 0;
   hydro::PressureStats stats;
-  double points = 0;
+  double points = 0, fresh = 0;
   for (auto _ : bench) {
     simulator.Step(s);
     // A boat that capsized stops stepping: its speed would be no speed at all.
@@ -70,15 +70,19 @@ void BM_Chop(benchmark::State& bench) {
     if (s.t > start.t + 100.0) s = start;
     ++steps;
   }
+  hydro::HullPressureIntegrator::Scratch scratch;  // as the simulator's, kept step to step
   for (int i = 0; i < 100; ++i) {
-    model->pressure->PressureWrench(s.pose(), model->rho * model->g, *model->waves, s.t, &stats);
+    simulator.Step(s);
+    model->pressure->PressureWrench(s.pose(), model->rho * model->g, *model->waves, s.t, &stats, &scratch);
     points += static_cast<double>(stats.wave_expansions + stats.wave_points) / 100.0;
+    fresh += static_cast<double>(stats.fresh_expansions) / 100.0;
   }
   bench.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(steps) * model->dt, benchmark::Counter::kIsRate);
   bench.counters["force_error"] = error.force;
   bench.counters["moment_error"] = error.moment;
   bench.counters["wave_points"] = points;
+  bench.counters["fresh_expansions"] = fresh;
 }
 BENCHMARK(BM_Chop)
     ->ArgNames({"tp_ds", "components"})

@@ -534,13 +534,51 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
     }
     return;
   }
-  ExpandAtStations(pose, waves, t, reach, scratch.models, stats);
+  ExpandAtStations(pose, waves, t, reach, scratch, stats);
   for (const StationRun& run : runs_) IntegrateRunInWaves(run, pose, reach, scratch.models, sum, stats);
 }
 
+void HullPressureIntegrator::SetReuse(double lattice, double interval) {
+  VESSELSIM_CHECK(lattice >= 0 && interval >= 0 && (lattice > 0) == (interval > 0),
+                  "reuse takes a lattice and an interval, both positive, or neither");
+  reuse_lattice_ = lattice;
+  reuse_interval_ = interval;
+}
+
+WaveExpansion HullPressureIntegrator::ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at,
+                                                    const WaveField& waves, double t, Scratch::Reused& reused,
+                                                    PressureStats& stats) const {
+  ++stats.wave_expansions;
+  if (reuse_lattice_ > 0) {
+    const std::array<std::int64_t, 4> cell{std::llround(at.x() / reuse_lattice_), std::llround(at.y() / reuse_lattice_),
+                                           std::llround(at.z() / reuse_lattice_), std::llround(t / reuse_interval_)};
+    const Vec3 point = reuse_lattice_ * Vec3(static_cast<double>(cell[0]), static_cast<double>(cell[1]),
+                                             static_cast<double>(cell[2]));
+    // The band's depth from the lattice point, so that the memo's key determines it: the station is
+    // within half a diagonal of it.
+    const ComponentBand band{level.begin, level.end, point.z() - level.radius[s] - 0.8660254037844386 * reuse_lattice_};
+    if (reused.field != waves.Id() || reused.cell != cell || reused.begin != band.begin || reused.end != band.end ||
+        reused.depth != band.depth) {
+      const bool rates = waves.ExpandBandInTime(point, reuse_interval_ * static_cast<double>(cell[3]), band,
+                                                &reused.expansion);
+      reused.field = rates ? waves.Id() : 0;
+      reused.begin = band.begin;
+      reused.end = band.end;
+      reused.depth = band.depth;
+      reused.cell = cell;
+      if (rates) ++stats.fresh_expansions;
+    }
+    if (reused.field != 0) return reused.expansion.At(t, waves.Ramp(t));
+  }
+  ++stats.fresh_expansions;
+  return waves.ExpandBand(at, t, ComponentBand{level.begin, level.end, at.z() - level.radius[s]});
+}
+
 void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach,
-                                              std::vector<StationModel>& models, PressureStats& stats) const {
+                                              Scratch& scratch, PressureStats& stats) const {
+  std::vector<StationModel>& models = scratch.models;
   models.resize(levels_.back().offset + levels_.back().stations.size());
+  scratch.reused.resize(models.size());
   const Mat3& R = pose.R_NB;
   const Eigen::Matrix<double, 2, 3> horizontal = R.topRows<2>();
   for (const DetailLevel& level : levels_) {
@@ -552,11 +590,11 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
       const Vec3 at = R * level.stations[s] + pose.p_NB_N;
       // A station farther above the mean level than any wave can reach serves only dry groups.
       if (level.radius[s] < 0 || at.z() + reach + level.radius[s] < 0) continue;
-      const WaveExpansion e = waves.ExpandBand(at, t, ComponentBand{level.begin, level.end, at.z() - level.radius[s]});
-      ++stats.wave_expansions;
-      // The expansion about `at` as quadratics in body coordinates r, at NED point R r + p:
-      // f(r) = f(at) + grad f . (R r + delta) + (R r + delta)^T H (R r + delta) / 2, delta = p - at.
-      const Vec3 delta = pose.p_NB_N - at;
+      const WaveExpansion e = ExpandStation(level, s, at, waves, t, scratch.reused[level.offset + s], stats);
+      // The expansion about its origin o (the station, or its lattice point) as quadratics in body
+      // coordinates r, at NED point R r + p:
+      // f(r) = f(o) + grad f . (R r + delta) + (R r + delta)^T H (R r + delta) / 2, delta = p - o.
+      const Vec3 delta = pose.p_NB_N - e.origin;
       const Eigen::Vector2d dh = delta.head<2>();
       model.elevation = QuadraticField::From(
           e.elevation + e.elevation_gradient.dot(dh) + 0.5 * dh.dot(e.elevation_hessian * dh),
@@ -565,7 +603,7 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
       model.head = QuadraticField::From(e.head + e.head_gradient.dot(delta) + 0.5 * delta.dot(e.head_hessian * delta),
                                         R.transpose() * (e.head_gradient + e.head_hessian * delta),
                                         R.transpose() * e.head_hessian * R);
-      if (at.z() + e.elevation > 0) {  // a wet station: the water moves the hull there
+      if (at.z() + e.ElevationAt(at) > 0) {  // a wet station: the water moves the hull there
         velocity += e.velocity;
         acceleration += e.acceleration;
         ++wet_stations;
@@ -860,8 +898,9 @@ WaveLevel HullPressureIntegrator::Level(std::size_t level) const {
   return {static_cast<int>(l.stations.size()), l.begin, l.end};
 }
 
-double HullPressureIntegrator::LevelError(std::size_t level, double k, const Pose& rest, double reach,
+double HullPressureIntegrator::LevelError(std::size_t level, double k, double omega, const Pose& rest, double reach,
                                           double lift) const {
+  const double lattice_reach = 0.8660254037844386 * reuse_lattice_, wt = 0.5 * omega * reuse_interval_;
   const DetailLevel& l = levels_.at(level);
   double area = 0, error = 0;
   for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -873,10 +912,10 @@ double HullPressureIntegrator::LevelError(std::size_t level, double k, const Pos
       for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) a += triangles_[i].S.norm();
     }
     const auto s = static_cast<std::size_t>(l.group_station[g]);
-    const double kr = k * ((grp.centre - l.stations[s]).norm() + half);
+    const double kr = k * ((grp.centre - l.stations[s]).norm() + half + lattice_reach);
     const double depth = std::max(0.0, z - half - lift);
     area += a;
-    error += a * std::min(2.0, kr * kr * kr / 6) * std::exp(-k * depth);
+    error += a * std::min(2.0, kr * kr * kr / 6 + kr * wt * wt / 2 + wt * wt * wt / 6) * std::exp(-k * depth);
   }
   return area > 0 ? error / area : 0.0;
 }

@@ -198,18 +198,13 @@ WaveExpansion FirstOrderExpansion(const Vec3& p, const Sums& s, double r) {
 
 WaveExpansion LinearWaveField::Expand(const Vec3& p, double t) const { return ExpandBand(p, t, ComponentBand{}); }
 
-WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const ComponentBand& band) const {
+bool LinearWaveField::BandTable(const ComponentBand& band, detail::ComponentArrays* arrays) const {
   // The table in lanes: a band starts on a lane boundary and ends on one or with the components, and
   // the decayed components (the band's far end, k ascending) are dropped a lane at a time.
-  const detail::ComponentArrays all = table_.View();
   const std::size_t lanes = detail::ComponentArrays::kLanes, n = components_.size();
   const std::size_t begin = std::min(band.begin, n);
   std::size_t end = std::min(band.end, n);
-  if (begin >= end) {  // no components: a still field (every member zero)
-    WaveExpansion none;
-    none.origin = p;
-    return none;
-  }
+  if (begin >= end) return false;
   VESSELSIM_CHECK(begin % lanes == 0 && (end == n || end % lanes == 0) && begin <= end,
                   "a component band starts and ends on SIMD lane boundaries");
   if (band.depth > 0) {
@@ -220,8 +215,13 @@ WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const Compone
                                    components_.begin());
   }
   end = (end + lanes - 1) / lanes * lanes;  // at most the band's end, or the padding after the last
-  const detail::WaveSums s = detail::SumComponents(all.Slice(begin, end), p.x(), p.y(), p.z(), t);
-  const double r = Ramp(t);
+  *arrays = table_.View().Slice(begin, end);
+  return true;
+}
+
+namespace {
+// The second-order expansion about p from the sums, times r.
+WaveExpansion SecondOrderExpansion(const Vec3& p, const detail::WaveSums& s, double r) {
   WaveExpansion e = FirstOrderExpansion(p, s, r);
   e.elevation_hessian << r * s.zxx, r * s.zxy, r * s.zxy, r * s.zyy;
   e.head_hessian << s.qxx, s.qxy, s.qxz, s.qxy, s.qyy, s.qyz, s.qxz, s.qyz, s.qzz;
@@ -229,6 +229,41 @@ WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const Compone
   e.velocity = r * Vec3(s.u, s.v, s.w);
   e.acceleration = r * Vec3(s.ut, s.vt, s.wt);
   return e;
+}
+}  // namespace
+
+WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const ComponentBand& band) const {
+  detail::ComponentArrays arrays{};
+  if (!BandTable(band, &arrays)) {  // no components: a still field (every member zero)
+    WaveExpansion none;
+    none.origin = p;
+    return none;
+  }
+  return SecondOrderExpansion(p, detail::SumComponents(arrays, p.x(), p.y(), p.z(), t), Ramp(t));
+}
+
+bool LinearWaveField::ExpandBandInTime(const Vec3& p, double t0, const ComponentBand& band,
+                                       WaveExpansionInTime* e) const {
+  *e = WaveExpansionInTime{};
+  e->at.origin = p;
+  e->t0 = t0;
+  detail::ComponentArrays arrays{};
+  if (!BandTable(band, &arrays)) return true;  // a still field
+  const detail::WaveSumsInTime s = detail::SumComponentsInTime(arrays, p.x(), p.y(), p.z(), t0);
+  e->at = SecondOrderExpansion(p, s.at, 1.0);
+  // The rates of every sum as an expansion of their own: its velocity is the acceleration's and its
+  // acceleration the second rate of the velocity.
+  const WaveExpansion rate = SecondOrderExpansion(p, s.rate, 1.0);
+  e->elevation_rate = rate.elevation;
+  e->elevation_rate2 = s.ztt;
+  e->elevation_gradient_rate = rate.elevation_gradient;
+  e->elevation_hessian_rate = rate.elevation_hessian;
+  e->head_rate = rate.head;
+  e->head_rate2 = s.qtt;
+  e->head_gradient_rate = rate.head_gradient;
+  e->head_hessian_rate = rate.head_hessian;
+  e->acceleration_rate = rate.acceleration;
+  return true;
 }
 
 WaveExpansion LinearWaveField::ExpandToFirstOrder(const Vec3& p, double t) const {

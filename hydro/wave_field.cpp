@@ -1,6 +1,28 @@
 #include "vesselsim/hydro/wave_field.hpp"
 
+#include <atomic>
+
 namespace vesselsim::hydro {
+
+WaveField::WaveField() {
+  static std::atomic<std::uint64_t> next{1};
+  id_ = next++;
+}
+
+WaveExpansion WaveExpansionInTime::At(double t, double r) const {
+  const double dt = t - t0, dt2 = 0.5 * dt * dt;
+  WaveExpansion e;
+  e.origin = at.origin;
+  e.elevation = r * (at.elevation + elevation_rate * dt + elevation_rate2 * dt2);
+  e.elevation_gradient = r * (at.elevation_gradient + elevation_gradient_rate * dt);
+  e.elevation_hessian = r * (at.elevation_hessian + elevation_hessian_rate * dt);
+  e.head = r * (at.head + head_rate * dt + head_rate2 * dt2);
+  e.head_gradient = r * (at.head_gradient + head_gradient_rate * dt);
+  e.head_hessian = r * (at.head_hessian + head_hessian_rate * dt);
+  e.velocity = r * (at.velocity + at.acceleration * dt + acceleration_rate * dt2);
+  e.acceleration = r * (at.acceleration + acceleration_rate * dt);
+  return e;
+}
 
 double WaveExpansion::ElevationAt(const Vec3& p_N, Eigen::Vector2d* gradient) const {
   const Eigen::Vector2d d = (p_N - origin).head<2>();

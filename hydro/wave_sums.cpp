@@ -70,6 +70,10 @@ WaveGradients SumGradientsScalar(const ComponentArrays& c, double x, double y, d
   return SumGradientsWith<double, ScalarMath>(c, x, y, z, t);
 }
 
+WaveSumsInTime SumComponentsInTimeScalar(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumComponentsInTimeWith<double, ScalarMath>(c, x, y, z, t);
+}
+
 void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                     double t, double* zeta, double* q) {
   SumHeadsWith<double, ScalarMath>(c, x, y, z, n, t, zeta, q);
@@ -82,6 +86,9 @@ WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double 
 }
 WaveGradients SumGradientsAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
   return SumGradientsScalar(c, x, y, z, t);
+}
+WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumComponentsInTimeScalar(c, x, y, z, t);
 }
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                   double t, double* zeta, double* q) {
@@ -100,6 +107,10 @@ WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, d
 
 WaveGradients SumGradients(const ComponentArrays& c, double x, double y, double z, double t) {
   return HaveSimdWaveSums() ? SumGradientsAvx2(c, x, y, z, t) : SumGradientsScalar(c, x, y, z, t);
+}
+
+WaveSumsInTime SumComponentsInTime(const ComponentArrays& c, double x, double y, double z, double t) {
+  return HaveSimdWaveSums() ? SumComponentsInTimeAvx2(c, x, y, z, t) : SumComponentsInTimeScalar(c, x, y, z, t);
 }
 
 void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,

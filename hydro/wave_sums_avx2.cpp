@@ -50,6 +50,10 @@ WaveGradients SumGradientsAvx2(const ComponentArrays& c, double x, double y, dou
   return SumGradientsWith<__m256d, Avx2Math>(c, x, y, z, t);
 }
 
+WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumComponentsInTimeWith<__m256d, Avx2Math>(c, x, y, z, t);
+}
+
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                   double t, double* zeta, double* q) {
   SumHeadsWith<__m256d, Avx2Math>(c, x, y, z, n, t, zeta, q);

@@ -34,11 +34,61 @@ template <bool kDeep, class V, class M>
   }
 }
 
-// Components [begin, end) into the lane sums: the elevation, the head and their gradients, and with
-// kSecondOrder their Hessians and the orbital velocity and its rate as well.
-template <bool kDeep, bool kSecondOrder, class V, class M>
+// One lane of components' terms into the lane sums, for the phasor (co, si) = (cos theta, sin theta):
+// the elevation, the head and their gradients, and with kSecondOrder their Hessians and the orbital
+// velocity and its rate as well. Every term is linear in the phasor, so the same terms of its time
+// rate (-w sin theta, w cos theta) are the sums' time rates.
+template <bool kSecondOrder, class V, class M>
+[[gnu::always_inline]] inline void AddTerms(const ComponentArrays& c, std::size_t i, V a, V cb, V sb, V co, V si, V ch,
+                                            V sh, V cs, V ss, LaneSums<V>& s) {
+  // zeta = a cos(theta): gradient a k dir sin(theta), Hessian -a k^2 dir dir^T cos(theta).
+  // q = a cos(theta) ch(z), d ch/dz = -k sh, d sh/dz = -k ch.
+  const V ak = M::Load(c.ak + i);
+  const V ak_si = ak * si, ak_si_ch = ak_si * ch;
+  s.z += a * co;
+  s.zx += ak_si * cb;
+  s.zy += ak_si * sb;
+  s.q += a * co * ch;
+  s.qx += ak_si_ch * cb;
+  s.qy += ak_si_ch * sb;
+  s.qz -= ak * co * sh;
+  if constexpr (kSecondOrder) {
+    const V cbcb = cb * cb, cbsb = cb * sb, sbsb = sb * sb;
+    const V akk = M::Load(c.akk + i);
+    const V akk_co = akk * co, akk_co_ch = akk_co * ch, akk_si_sh = akk * si * sh;
+    s.zxx -= akk_co * cbcb;
+    s.zxy -= akk_co * cbsb;
+    s.zyy -= akk_co * sbsb;
+    s.qxx -= akk_co_ch * cbcb;
+    s.qxy -= akk_co_ch * cbsb;
+    s.qyy -= akk_co_ch * sbsb;
+    s.qxz -= akk_si_sh * cb;
+    s.qyz -= akk_si_sh * sb;
+    s.qzz += akk_co_ch;
+    // Orbital velocity and its time derivative (d cos(theta)/dt = -w sin(theta)).
+    const V aw = M::Load(c.aw + i), aww = M::Load(c.aww + i);
+    const V horizontal = aw * cs * co, horizontal_dt = -(aww * cs * si);
+    s.u += horizontal * cb;
+    s.v += horizontal * sb;
+    s.w -= aw * ss * si;
+    s.ut += horizontal_dt * cb;
+    s.vt += horizontal_dt * sb;
+    s.wt -= aww * ss * co;
+  }
+}
+
+// The second time derivatives of the elevation and the head (d^2 cos(theta)/dt^2 = -w^2 cos(theta)).
+template <class V>
+struct LaneSecondRates {
+  V ztt, qtt;
+};
+
+// Components [begin, end) into the lane sums (AddTerms); with kRates their time rates into `rates` and
+// the second rates of zeta and q into `second` as well.
+template <bool kDeep, bool kSecondOrder, bool kRates, class V, class M>
 [[gnu::always_inline]] inline void AddComponents(const ComponentArrays& c, std::size_t begin, std::size_t end, V X,
-                                                 V Y, V Z, V T, LaneSums<V>& s) {
+                                                 V Y, V Z, V T, LaneSums<V>& s, LaneSums<V>* rates = nullptr,
+                                                 LaneSecondRates<V>* second = nullptr) {
   for (std::size_t i = begin; i < end; i += M::kWidth) {
     const V a = M::Load(c.a + i), k = M::Load(c.k + i);
     const V cb = M::Load(c.cb + i), sb = M::Load(c.sb + i);
@@ -46,62 +96,56 @@ template <bool kDeep, bool kSecondOrder, class V, class M>
     M::SinCos(Phase<V, M>(c, i, k, cb, sb, X, Y, T), &si, &co);
     V ch, sh, cs, ss;
     Profiles<kDeep, V, M>(c, i, M::Exp(-(k * Z)), &ch, &sh, &cs, &ss);
-    // zeta = a cos(theta): gradient a k dir sin(theta), Hessian -a k^2 dir dir^T cos(theta).
-    // q = a cos(theta) ch(z), d ch/dz = -k sh, d sh/dz = -k ch.
-    const V ak = M::Load(c.ak + i);
-    const V ak_si = ak * si, ak_si_ch = ak_si * ch;
-    s.z += a * co;
-    s.zx += ak_si * cb;
-    s.zy += ak_si * sb;
-    s.q += a * co * ch;
-    s.qx += ak_si_ch * cb;
-    s.qy += ak_si_ch * sb;
-    s.qz -= ak * co * sh;
-    if constexpr (kSecondOrder) {
-      const V cbcb = cb * cb, cbsb = cb * sb, sbsb = sb * sb;
-      const V akk = M::Load(c.akk + i);
-      const V akk_co = akk * co, akk_co_ch = akk_co * ch, akk_si_sh = akk * si * sh;
-      s.zxx -= akk_co * cbcb;
-      s.zxy -= akk_co * cbsb;
-      s.zyy -= akk_co * sbsb;
-      s.qxx -= akk_co_ch * cbcb;
-      s.qxy -= akk_co_ch * cbsb;
-      s.qyy -= akk_co_ch * sbsb;
-      s.qxz -= akk_si_sh * cb;
-      s.qyz -= akk_si_sh * sb;
-      s.qzz += akk_co_ch;
-      // Orbital velocity and its time derivative (d cos(theta)/dt = -w sin(theta)).
-      const V aw = M::Load(c.aw + i), aww = M::Load(c.aww + i);
-      const V horizontal = aw * cs * co, horizontal_dt = -(aww * cs * si);
-      s.u += horizontal * cb;
-      s.v += horizontal * sb;
-      s.w -= aw * ss * si;
-      s.ut += horizontal_dt * cb;
-      s.vt += horizontal_dt * sb;
-      s.wt -= aww * ss * co;
+    AddTerms<kSecondOrder, V, M>(c, i, a, cb, sb, co, si, ch, sh, cs, ss, s);
+    if constexpr (kRates) {
+      const V w = M::Load(c.omega + i);
+      AddTerms<kSecondOrder, V, M>(c, i, a, cb, sb, -(w * si), w * co, ch, sh, cs, ss, *rates);
+      const V aww_co = M::Load(c.aww + i) * co;
+      second->ztt -= aww_co;
+      second->qtt -= aww_co * ch;
     }
   }
+}
+
+template <class V, class M>
+LaneSums<V> ZeroLaneSums() {
+  const V zero = M::Broadcast(0.0);
+  return {zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero,
+          zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero};
 }
 
 // All components, the finite-depth lanes and then the deep ones.
 template <bool kSecondOrder, class V, class M>
 LaneSums<V> AddAllComponents(const ComponentArrays& c, double x, double y, double zp, double t) {
-  const V zero = M::Broadcast(0.0);
-  LaneSums<V> s{zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero,
-                zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero};
+  LaneSums<V> s = ZeroLaneSums<V, M>();
   const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
-  AddComponents<false, kSecondOrder, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s);
-  AddComponents<true, kSecondOrder, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s);
+  AddComponents<false, kSecondOrder, false, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s);
+  AddComponents<true, kSecondOrder, false, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s);
   return s;
 }
 
 template <class V, class M>
-WaveSums SumComponentsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
-  const LaneSums<V> s = AddAllComponents<true, V, M>(c, x, y, zp, t);
+WaveSums Reduce(const LaneSums<V>& s) {
   return {M::Sum(s.z),   M::Sum(s.zx),  M::Sum(s.zy),  M::Sum(s.zxx), M::Sum(s.zxy), M::Sum(s.zyy),
           M::Sum(s.q),   M::Sum(s.qx),  M::Sum(s.qy),  M::Sum(s.qz),  M::Sum(s.qxx), M::Sum(s.qxy),
           M::Sum(s.qyy), M::Sum(s.qxz), M::Sum(s.qyz), M::Sum(s.qzz), M::Sum(s.u),   M::Sum(s.v),
           M::Sum(s.w),   M::Sum(s.ut),  M::Sum(s.vt),  M::Sum(s.wt)};
+}
+
+template <class V, class M>
+WaveSums SumComponentsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
+  return Reduce<V, M>(AddAllComponents<true, V, M>(c, x, y, zp, t));
+}
+
+// The sums and their time rates (SumComponentsInTime).
+template <class V, class M>
+WaveSumsInTime SumComponentsInTimeWith(const ComponentArrays& c, double x, double y, double zp, double t) {
+  LaneSums<V> s = ZeroLaneSums<V, M>(), rates = s;
+  LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
+  const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
+  AddComponents<false, true, true, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s, &rates, &second);
+  AddComponents<true, true, true, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s, &rates, &second);
+  return {Reduce<V, M>(s), Reduce<V, M>(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
 }
 
 // zeta and q with their gradients alone: the first-order model of the per-cluster fallback.

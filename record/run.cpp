@@ -453,6 +453,9 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& 
       j["wave_model"]["estimated_force_error"] = m.wave_estimated_error.force;
       j["wave_model"]["estimated_moment_error"] = m.wave_estimated_error.moment;
       j["wave_model"]["wrench_tolerance"] = m.wave_wrench_tolerance;
+      // The stations' expansions reused over a world lattice and intervals of time (hull_pressure.hpp).
+      j["wave_model"]["reuse_lattice_m"] = m.pressure->ReuseLattice();
+      j["wave_model"]["reuse_interval_s"] = m.pressure->ReuseInterval();
     }
     for (const auto& [stations, components] : m.wave_levels) {
       j["wave_model"]["levels"].push_back({{"stations", stations}, {"components", components}});

@@ -167,7 +167,7 @@ TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
   // Issue 13's contract: method, stations, estimated_error; with the levels of detail and the errors
   // measured against the exact evaluation when the scenario was compiled, and the force and moment
   // errors estimated when the levels were chosen. Tp 2 s chop on the SWATH: levels of detail, the
-  // longest components on 4 stations (tests/sim/model_compiler_test.cpp).
+  // longest components on 4 stations (tests/sim/model_compiler_test.cpp), their expansions reused.
   const fs::path out = TempDir("wave_model") / "out";
   const CliResult r = RunBinary({"run", testing::SourcePath("scenarios/swath_jonswap.yaml"), "-o", out.string(), "-q",
                                  "--duration", "2", "--no-plots", "--set", "environment.waves.hs_m=0.1", "--set",
@@ -193,6 +193,9 @@ TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
     EXPECT_GT(w[key].get<double>(), 0.0) << key;
     EXPECT_LE(w[key].get<double>(), w["wrench_tolerance"].get<double>()) << key;
   }
+  // The stations' expansions reused over a lattice and intervals of time (hull_pressure.hpp).
+  EXPECT_GT(w["reuse_lattice_m"].get<double>(), 0.0);
+  EXPECT_GT(w["reuse_interval_s"].get<double>(), 0.0);
 }
 
 // A second run into a folder that a live run holds is refused, before it simulates anything.

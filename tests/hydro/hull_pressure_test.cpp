@@ -150,6 +150,27 @@ TEST(HullPressure, StationsIntegrateAQuadraticHeadCutByTheSurfaceAsTheReferenceD
   EXPECT_LT((w.torque_B - ref.torque_B).norm(), 0.01 * ref.torque_B.norm());
 }
 
+// A field without time rates (this one's) cannot have its expansions reused: with reuse asked for, the
+// integrator expands every station afresh and gives the same wrench.
+TEST(HullPressure, ReuseLeavesAFieldWithoutTimeRatesAsItIs) {
+  const TriangleMesh box = MakeBox(Vec3(0.2, -0.1, 0.0), Vec3(0.8, 0.3, 0.2), 8);
+  const HullPressureIntegrator plain(box, 4);
+  HullPressureIntegrator reusing(box, 4);
+  reusing.SetReuse(0.01, 0.02);
+  const QuadraticHeadField field = SomeQuadraticHead(0.0);
+  const Pose pose{RotationFromEuler(0.2, -0.1, 0.7), Vec3(0.3, -0.4, 0.02)};
+  HullPressureIntegrator::Scratch scratch;
+  for (int i = 0; i < 2; ++i) {
+    PressureStats stats;
+    const Wrench w = reusing.PressureWrench(pose, kRhoG, field, 0.001 * i, &stats, &scratch);
+    const Wrench p = plain.PressureWrench(pose, kRhoG, field, 0.001 * i);
+    EXPECT_EQ(w.force_B, p.force_B);
+    EXPECT_EQ(w.torque_B, p.torque_B);
+    EXPECT_GT(stats.wave_expansions, 0u);
+    EXPECT_EQ(stats.fresh_expansions, stats.wave_expansions);
+  }
+}
+
 // Wholly under water, the closed form is exact: by Gauss, over a closed wet surface -int h n dA =
 // -int_V grad h dV and -int h (r x n) dA = -int_V r x grad h dV; for the box of centre c, volume V and
 // sizes s, grad h = e_z + g + H r gives F = -rho g V (e_z + g + H c) and

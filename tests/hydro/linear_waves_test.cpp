@@ -145,6 +145,50 @@ TEST(LinearWaves, ExpansionMatchesTheFieldToSecondOrder) {
   }
 }
 
+TEST(LinearWaves, SpaceTimeExpansionFollowsTheFieldOverItsInterval) {
+  // WaveExpansionInTime about (p, t0), evaluated dt later, against the field's own expansion about p
+  // at t0 + dt, in the ramp so that the ramp's factor is in it: equal at t0; off by at most the Taylor
+  // remainders in time of a component, (w dt)^3 / 6 of its value and (w dt)^2 / 2 of its Hessian (the
+  // rates of value, gradient and Hessian are in the model, the second rates of the value too).
+  const LinearWaveField sea(DrawSea(BenchmarkSea(2), 8.0, kG), 8.0, 20.0);
+  const Vec3 at(0.3, -0.2, 0.15);
+  const double t0 = 12.3;
+  WaveExpansionInTime model;
+  ASSERT_TRUE(sea.ExpandBandInTime(at, t0, ComponentBand{}, &model));
+  // sum over the components of weight(c) a (w |dt|)^power / power!
+  const auto bound = [&](double dt, int power, const auto& weight) {
+    double sum = 0;
+    for (const auto& c : sea.components()) {
+      sum += weight(c) * c.amplitude * std::pow(c.omega * std::abs(dt), power) / (power == 3 ? 6 : 2);
+    }
+    return sum;
+  };
+  const auto one = [](const WaveComponent&) { return 1.0; };
+  const auto k = [](const WaveComponent& c) { return c.k; };
+  const auto kk = [](const WaveComponent& c) { return c.k * c.k; };
+  const auto w = [](const WaveComponent& c) { return c.omega; };
+  for (double dt : {0.0, 0.01, -0.01, 0.02}) {
+    const double t = t0 + dt;
+    const WaveExpansion e = model.At(t, sea.Ramp(t)), exact = sea.Expand(at, t);
+    EXPECT_EQ(e.origin, at);
+    EXPECT_NEAR(e.elevation, exact.elevation, bound(dt, 3, one) + 1e-13) << dt;
+    EXPECT_NEAR(e.head, exact.head, bound(dt, 3, one) + 1e-13) << dt;
+    EXPECT_NEAR((e.head_gradient - exact.head_gradient).norm(), 0.0, 2 * bound(dt, 2, k) + 1e-12) << dt;
+    EXPECT_NEAR((e.head_hessian - exact.head_hessian).norm(), 0.0, 3 * bound(dt, 2, kk) + 1e-12) << dt;
+    EXPECT_NEAR((e.elevation_hessian - exact.elevation_hessian).norm(), 0.0, 2 * bound(dt, 2, kk) + 1e-12) << dt;
+    EXPECT_NEAR((e.velocity - exact.velocity).norm(), 0.0, 2 * bound(dt, 3, w) + 1e-12) << dt;
+    if (dt == 0) {
+      EXPECT_NEAR(e.elevation, exact.elevation, 1e-14);
+      EXPECT_NEAR((e.head_hessian - exact.head_hessian).norm(), 0.0, 1e-13);
+    }
+  }
+  // Halving dt cuts the value's error eightfold: third order.
+  const auto error = [&](double dt) {
+    return std::abs(model.At(t0 + dt, sea.Ramp(t0 + dt)).head - sea.Expand(at, t0 + dt).head);
+  };
+  EXPECT_NEAR(error(0.04) / error(0.02), 8.0, 1.5);
+}
+
 TEST(LinearWaves, BandsOfComponentsAddUpToTheWholeSeaAndDropOnlyWhatHasDecayed) {
   // The components come sorted by wave number; expansions of the bands [0, 20) and [20, 64) add up to
   // the whole. At 2 m a band drops the components with e^{-2 k} < 1 %: what it leaves out is
@@ -243,6 +287,66 @@ TEST(FroudeKrylov, StationModelStaysWithinItsErrorBoundOnTheSwathHull) {
   }
   RecordProperty("worst_force_error_N", std::to_string(worst));
   RecordProperty("mean_force_error_N", std::to_string(typical));
+}
+
+TEST(FroudeKrylov, ReusedStationExpansionsArePureAndKeepTheModelsAccuracy) {
+  // The twin hull drifting and rocking for 1 s at 500 Hz in Tp 1.5 s chop, with its stations'
+  // expansions reused (SetReuse, with the compiler's lattice 0.1 / k_max and interval 0.25 / w_max):
+  // - every wrench is bit for bit the one a fresh scratch gives, so that a result depends on the pose
+  //   and the time alone (what a copied State resuming exactly needs);
+  // - most steps reuse their expansions;
+  // - the reuse moves the wrench by a small part of the model's own error against the reference
+  //   evaluation at every vertex (each station then sits at most 0.087 rad of the shortest wave from
+  //   its expansion's point, and 0.125 rad of the highest frequency from its time).
+  TriangleMesh hull;
+  for (double y : {-0.4, 0.4}) {
+    hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
+    for (double x : {-0.42, 0.42}) hull.Append(MakeCylinder(Vec3(x, y, 0.145), Vec3(x, y, -0.2), 0.055, 24, 7));
+  }
+  SeaSpec chop = BenchmarkSea(4);
+  chop.hs = 0.1;
+  chop.tp = 1.5;
+  const LinearWaveField sea(DrawSea(chop, 20.0, kG), 20.0, 0.0);
+  double k_max = 0, w_max = 0;
+  for (const auto& c : sea.components()) {
+    k_max = std::max(k_max, c.k);
+    w_max = std::max(w_max, c.omega);
+  }
+  const HullPressureIntegrator plain(hull, 24);
+  HullPressureIntegrator reusing(hull, 24);
+  reusing.SetReuse(0.1 / k_max, 0.25 / w_max);
+  const double rho_g = 1000 * kG;
+  HullPressureIntegrator::Scratch scratch;
+  std::size_t fresh = 0, expansions = 0;
+  double moved2 = 0, error2 = 0, waves2 = 0;
+  for (int i = 0; i < 500; ++i) {
+    const double t = 20 + 0.002 * i;
+    const Pose pose{RotationFromEuler(0.05 * std::sin(3 * t), 0.03 * std::cos(4 * t), 0.2 + 0.1 * t),
+                    Vec3(0.1 * t, 0.02 * std::sin(2 * t), -0.05 + 0.02 * std::sin(5 * t))};
+    PressureStats stats;
+    const Wrench w = reusing.PressureWrench(pose, rho_g, sea, t, &stats, &scratch);
+    const Wrench alone = reusing.PressureWrench(pose, rho_g, sea, t);
+    for (int j = 0; j < 3; ++j) {
+      ASSERT_EQ(w.force_B[j], alone.force_B[j]) << t;
+      ASSERT_EQ(w.torque_B[j], alone.torque_B[j]) << t;
+    }
+    fresh += stats.fresh_expansions;
+    expansions += stats.wave_expansions;
+    if (i % 25 != 0) continue;
+    const Wrench p = plain.PressureWrench(pose, rho_g, sea, t);
+    const Wrench exact = plain.PressureWrenchReference(pose, rho_g, sea, t);
+    const Wrench calm = plain.PressureWrench(pose, rho_g, CalmWater{}, t);
+    moved2 += (w.force_B - p.force_B).squaredNorm();
+    error2 += (p.force_B - exact.force_B).squaredNorm();
+    waves2 += (exact.force_B - calm.force_B).squaredNorm();
+  }
+  EXPECT_GT(expansions, 0u);
+  EXPECT_LT(fresh, expansions / 3);
+  if (std::getenv("VESSELSIM_PRINT_TABLES")) {
+    std::printf("reuse: %zu of %zu expansions fresh; moved %.3g, model error %.3g of the waves' force (RMS)\n", fresh,
+                expansions, std::sqrt(moved2 / waves2), std::sqrt(error2 / waves2));
+  }
+  EXPECT_LT(std::sqrt(moved2), 0.25 * std::sqrt(error2));
 }
 
 TEST(FroudeKrylov, PerVertexModeIsTheReferenceEvaluationInRiverChop) {

@@ -1,13 +1,15 @@
 // The two builds of the wave-component sums (hydro/wave_sums.hpp) against each other, the first-order
-// and the heads kernels against the full one, and the table's padding: the AVX2 kernel with SLEEF's
-// vector sin/cos/exp must give the scalar kernel's sums to round-off, for any number of components (a
-// multiple of the lane width or not), in deep and finite depth, above and below the mean level.
+// and the heads kernels against the full one, the time rates against differences in time, and the
+// table's padding: the AVX2 kernel with SLEEF's vector sin/cos/exp must give the scalar kernel's sums
+// to round-off, for any number of components (a multiple of the lane width or not), in deep and finite
+// depth, above and below the mean level.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "vesselsim/hydro/geometry.hpp"
 #include "vesselsim/hydro/linear_waves.hpp"
 #include "vesselsim/hydro/wave_sums.hpp"
 
@@ -19,6 +21,16 @@ detail::ComponentTable Table(const std::vector<WaveComponent>& components, doubl
   return LinearWaveField(components, depth, 0.0).table();
 }
 
+// Hs 0.1 m, Tp 1.5 s river chop, short-crested.
+SeaSpec Chop(int components) {
+  SeaSpec sea;
+  sea.hs = 0.1;
+  sea.tp = 1.5;
+  sea.spreading = 4;
+  sea.components = components;
+  return sea;
+}
+
 std::array<double, 22> Fields(const detail::WaveSums& s) {
   return {s.z,   s.zx,  s.zy,  s.zxx, s.zxy, s.zyy, s.q,  s.qx, s.qy, s.qz, s.qxx,
           s.qxy, s.qyy, s.qxz, s.qyz, s.qzz, s.u,   s.v,  s.w,  s.ut, s.vt, s.wt};
@@ -26,10 +38,7 @@ std::array<double, 22> Fields(const detail::WaveSums& s) {
 
 TEST(WaveSums, SimdKernelEqualsTheScalarOneToRoundOff) {
   if (!detail::HaveSimdWaveSums()) GTEST_SKIP() << "this CPU or build has no AVX2+FMA wave kernel";
-  SeaSpec sea;
-  sea.hs = 0.1;
-  sea.tp = 1.5;
-  sea.spreading = 4;
+  SeaSpec sea = Chop(0);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> where(-2.0, 2.0), depth_at(-0.1, 0.6);
   for (int n : {1, 3, 4, 63, 64, 257}) {
@@ -75,15 +84,46 @@ TEST(WaveSums, SimdKernelEqualsTheScalarOneToRoundOff) {
   }
 }
 
+TEST(WaveSums, TimeRatesAreTheSumsDerivativesInTime) {
+  // SumComponentsInTime: its sums are SumComponents', its rates their time derivatives (central
+  // differences, off by (w h)^2 / 6 of a rate's terms), its second rates of zeta and q their second
+  // differences; in both builds, in deep water and over a bottom, above and below the mean level.
+  const SeaSpec sea = Chop(63);
+  for (double depth : {double(INFINITY), 1.5}) {
+    const auto components = DrawSea(sea, depth, 9.81);
+    const detail::ComponentTable table = Table(components, depth);
+    for (const Vec3& p : {Vec3(0.3, -0.7, 0.2), Vec3(-1.1, 0.4, -0.05)}) {
+      const double t = 123.4, h = 1e-4, h2 = 1e-3;
+      double scale = 0;  // of the terms of the rates: a (1 + k + w)^2 w e^{k |z|}
+      for (const auto& c : components) {
+        scale += c.amplitude * std::pow(1 + c.k + c.omega, 2) * c.omega * std::exp(c.k * std::abs(p.z()));
+      }
+      const auto sums = [&](double at) { return Fields(detail::SumComponentsScalar(table.View(), p.x(), p.y(), p.z(), at)); };
+      const auto now = sums(t), later = sums(t + h), earlier = sums(t - h);
+      const auto later2 = sums(t + h2), earlier2 = sums(t - h2);
+      std::vector<detail::WaveSumsInTime> builds{detail::SumComponentsInTimeScalar(table.View(), p.x(), p.y(), p.z(), t)};
+      if (detail::HaveSimdWaveSums()) builds.push_back(detail::SumComponentsInTimeAvx2(table.View(), p.x(), p.y(), p.z(), t));
+      for (const auto& in_time : builds) {
+        const auto at = Fields(in_time.at), rate = Fields(in_time.rate);
+        for (std::size_t f = 0; f < at.size(); ++f) {
+          EXPECT_NEAR(at[f], now[f], 1e-13 * scale) << "depth " << depth << " sum " << f;
+          EXPECT_NEAR(rate[f], (later[f] - earlier[f]) / (2 * h), 1e-5 * scale) << "depth " << depth << " rate " << f;
+        }
+        // The second rates: zeta is sum 0, q sum 6.
+        EXPECT_NEAR(in_time.ztt, (later2[0] - 2 * now[0] + earlier2[0]) / (h2 * h2), 1e-4 * scale);
+        EXPECT_NEAR(in_time.qtt, (later2[6] - 2 * now[6] + earlier2[6]) / (h2 * h2), 1e-4 * scale);
+        // The velocity's rates repeat the sums' accelerations.
+        for (std::size_t f = 16; f < 19; ++f) EXPECT_NEAR(rate[f], at[f + 3], 1e-13 * scale);
+      }
+    }
+  }
+}
+
 TEST(WaveSums, DeepComponentsLeaveTheBottomOutAndGiveThePlainSums) {
   // In 1.5 m of water the longer components feel the bottom and the shorter ones (k h > 20) do not:
   // the table's deep part starts on the first lane of those, and the kernel's two paths together give
   // the field's plain per-component loops (linear_waves.cpp), within round-off.
-  SeaSpec sea;
-  sea.hs = 0.1;
-  sea.tp = 1.5;
-  sea.spreading = 4;
-  sea.components = 64;
+  const SeaSpec sea = Chop(64);
   const double depth = 1.5;
   const LinearWaveField field(DrawSea(sea, depth, 9.81), depth, 0.0);
   const detail::ComponentArrays c = field.table().View();

@@ -134,7 +134,15 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
     EXPECT_LE(m->wave_estimated_error.moment, m->wave_wrench_tolerance);
     EXPECT_GT(m->wave_estimated_error.moment, 0.0);  // measured, not assumed
     EXPECT_LE(m->wave_model_error_m, m->wave_model_tolerance_m);
+    // The expansions are reused over a lattice of 0.1 / k_max and intervals of 0.25 / w_max.
+    const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m->waves.get());
+    ASSERT_NE(sea, nullptr);
+    EXPECT_DOUBLE_EQ(m->pressure->ReuseLattice(), 0.1 / sea->components().back().k);
+    double w_max = 0;
+    for (const auto& c : sea->components()) w_max = std::max(w_max, c.omega);
+    EXPECT_DOUBLE_EQ(m->pressure->ReuseInterval(), 0.25 / w_max);
   }
+  EXPECT_EQ(short_chop->pressure->ReuseLattice(), 0.0);  // the fallbacks expand no stations
   EXPECT_GT(chop->wave_stations, swell->wave_stations);
   EXPECT_EQ(short_chop->wave_method, "clusters");
   EXPECT_EQ(static_cast<std::size_t>(short_chop->wave_points), short_chop->pressure->ClusterCount());
@@ -145,9 +153,9 @@ TEST(ModelCompiler, TheChosenWaveModelHoldsTheExactEvaluationOverARangeOfSeas) {
   // sim/model_compiler.cpp). Two checks away from rest, with the whole sea:
   // - the compiler's own measurement on 16 states (heave within Hs / 2, roll and pitch within 5 deg),
   //   relative to the waves' part of the exact force and moment. Bound: 1.5 times the 2 % the estimate
-  //   is held to. Measured (force, moment): Tp 1.5 s 1.7 %, 2.8 %; Tp 2 s 0.6 %, 1.5 %; Tp 3 s 0.4 %,
-  //   1.8 %; Tp 3 s with 256 components 0.4 %, 1.2 % (estimated 0.9 %, 1.9 %; 0.8 %, 1.7 %; 0.3 %, 1.8 %;
-  //   0.4 %, 1.7 %).
+  //   is held to. Measured (force, moment), with the stations' expansions reused: Tp 1.5 s 1.7 %, 2.8 %;
+  //   Tp 2 s 0.6 %, 1.5 %; Tp 3 s 0.4 %, 2.0 %; Tp 3 s with 256 components 0.4 %, 1.3 % (estimated
+  //   0.9 %, 1.9 %; 0.8 %, 1.8 %; 0.4 %, 2.0 %; 0.4 %, 1.9 %).
   // - the pressure wrench against PressureWrenchReference at 20 other states (heave +-3 cm, roll and
   //   pitch +-5 deg, any heading, times after the ramp), RMS of the difference over RMS of the exact
   //   wrench's fluctuation (as bench/chop_bench.cpp measures the runs). Bound: issue 13's 2 %.

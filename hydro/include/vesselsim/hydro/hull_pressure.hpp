@@ -31,6 +31,11 @@
 //   instead of every wet vertex, and short waves only on the levels fine enough for them. Which levels
 //   carry which band is the compiler's choice (sim/ ChooseStations): the cheapest within tolerance of
 //   the force and moment errors it measures level by level, and of LevelError.
+//   Over time (SetReuse): a station's expansion is a space-time one (WaveExpansionInTime) about the
+//   nearest point of a lattice fixed in the world, at the middle of the interval of time it falls in;
+//   the steps that fall on the same point and interval reuse it, so a step sums the components only at
+//   the stations that moved to a new point or entered a new interval (one in six at Tp 1.5 s, bench/
+//   chop_bench.cpp), and its result still depends on the pose and the time alone.
 //   Seas too short even for one station per group, two fallbacks (sim/ ChooseFallback): on a mesh fine
 //   for the waves, the components are summed exactly at every vertex of every cluster a crest can
 //   reach (by SIMD, LinearWaveField::Heads) and every such triangle is clipped and integrated: the
@@ -58,6 +63,7 @@ struct PressureStats {
   std::size_t clipped_clusters = 0;  // integrated triangle by triangle
   std::size_t clipped_triangles = 0;  // in clipped clusters, whether the waterline crosses them or not
   std::size_t wave_expansions = 0;   // stations where the wave field was expanded
+  std::size_t fresh_expansions = 0;  // of those, summed afresh this call (the rest reused, SetReuse)
   std::size_t wave_points = 0;       // vertices where it was summed exactly (per-vertex mode)
   // Mean orbital velocity and acceleration of the water over the wet stations [m/s, m/s^2], NED: what
   // the damping and the wave-inertia (added-mass) forces see.
@@ -116,6 +122,17 @@ class HullPressureIntegrator {
   // Copyable; one per thread that evaluates.
   struct Scratch {
     std::vector<StationModel> models;  // stations mode: every level's stations
+    // Per station, the last space-time expansion it took (SetReuse) and what it was of: the field, the
+    // band and the lattice point and time; a pure memo, so that a result never depends on what came
+    // before it.
+    struct Reused {
+      std::uint64_t field = 0;  // WaveField::Id, 0: none
+      std::size_t begin = 0, end = 0;
+      double depth = 0;
+      std::array<std::int64_t, 4> cell{};  // lattice point and interval
+      WaveExpansionInTime expansion;
+    };
+    std::vector<Reused> reused;
     // Per-vertex mode: the clusters a crest can reach, each vertex's slot in the point arrays (-1: not
     // needed this step; left all -1 after each call), the points in NED and the field there.
     std::vector<std::size_t> reached;
@@ -147,7 +164,19 @@ class HullPressureIntegrator {
   // mean over the groups a crest can reach at `rest` (the highest crest `reach` above the mean level)
   // of min(2, (k R)^3 / 6) e^{-k D}, R the distance from the group's station to its far corner, D the
   // depth of its top below the mean level less `lift` (how far the sea raises the water around it).
-  double LevelError(std::size_t level, double k, const Pose& rest, double reach, double lift) const;
+  // With reuse (SetReuse), R grows by the lattice's half diagonal and the time terms of
+  // WaveExpansionInTime (frequency `omega` [rad/s], over half an interval) are added.
+  double LevelError(std::size_t level, double k, double omega, const Pose& rest, double reach, double lift) const;
+  // Reuse of the stations' expansions over time: each station takes the space-time expansion
+  // (WaveField::ExpandBandInTime) about the point of a cubic lattice of spacing `lattice` [m] nearest
+  // it, at the middle of the interval of length `interval` [s] (of a grid from t = 0) its time falls
+  // in, and evaluates it there; consecutive steps that fall on the same lattice point and interval
+  // share one sum over the components. The lattice is fixed in the world and the grid in time, so a
+  // result depends on the pose and the time alone (a copied State resumes exactly). 0 (the default):
+  // every station is expanded about itself at every call. Fields without time rates are never reused.
+  void SetReuse(double lattice, double interval);
+  double ReuseLattice() const { return reuse_lattice_; }
+  double ReuseInterval() const { return reuse_interval_; }
   bool PerVertex() const { return per_vertex_; }
   bool PerCluster() const { return per_cluster_; }
   std::size_t ClusterCount() const { return clusters_.size(); }
@@ -246,8 +275,8 @@ class HullPressureIntegrator {
   void IntegrateInWaves(const Pose& pose, const WaveField& waves, double t, Scratch& scratch, Wrench& sum,
                         PressureStats& stats) const;
   // Expands the field about every station of every level a wave (up to `reach` above the mean level)
-  // can reach, into body-frame quadratics in `models`; the mean water motion over the wet ones.
-  void ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach, std::vector<StationModel>& models,
+  // can reach, into body-frame quadratics in `scratch.models`; the mean water motion over the wet ones.
+  void ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach, Scratch& scratch,
                         PressureStats& stats) const;
   // The groups of one run in the stations mode, from their stations' quadratics.
   struct StationRun;
@@ -291,6 +320,11 @@ class HullPressureIntegrator {
   bool per_vertex_ = false;   // waves: the field is summed at every vertex a crest can reach
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
   double deep_group_depth_ = 1e300;
+  double reuse_lattice_ = 0, reuse_interval_ = 0;
+  // The expansion of one station of `level` at NED point `at` (with reuse, of its lattice point,
+  // memoised in `reused`).
+  WaveExpansion ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at, const WaveField& waves, double t,
+                              Scratch::Reused& reused, PressureStats& stats) const;
 };
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,

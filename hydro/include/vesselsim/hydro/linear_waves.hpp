@@ -67,6 +67,7 @@ class LinearWaveField final : public WaveField {
   Vec3 Velocity(const Vec3& p_N, double t) const override;
   WaveExpansion Expand(const Vec3& p_N, double t) const override;
   WaveExpansion ExpandBand(const Vec3& p_N, double t, const ComponentBand& band) const override;
+  bool ExpandBandInTime(const Vec3& p_N, double t0, const ComponentBand& band, WaveExpansionInTime* e) const override;
   WaveExpansion ExpandToFirstOrder(const Vec3& p_N, double t) const override;
   void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
              double* q) const override;
@@ -76,7 +77,7 @@ class LinearWaveField final : public WaveField {
   const std::vector<WaveComponent>& components() const { return components_; }
   // The components as the SIMD sums take them (wave_sums.hpp).
   const detail::ComponentTable& table() const { return table_; }
-  double Ramp(double t) const;
+  double Ramp(double t) const override;
   // Spectral moment m0 = sum a^2 / 2 and Hs = 4 sqrt(m0) of the components (REFERENCES.md).
   double SignificantHeight() const;
   double depth() const { return depth_; }  // [m] of water (infinite: deep)
@@ -92,6 +93,8 @@ class LinearWaveField final : public WaveField {
     double ch, sh, cs, ss;
   };
   Profile DepthProfile(const WaveComponent& c, const Constants& k, double z) const;
+  // The table's columns of a band, less its decayed components; false when none is left.
+  bool BandTable(const ComponentBand& band, detail::ComponentArrays* arrays) const;
   std::vector<WaveComponent> components_;
   std::vector<Constants> constants_;
   // The same components laid out for the SIMD sums of Expand (hydro/wave_sums.hpp).

@@ -7,6 +7,7 @@
 // water, z plus the dynamic head q of the incident waves otherwise.
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 
 #include "vesselsim/hydro/geometry.hpp"
 
@@ -30,6 +31,27 @@ struct WaveExpansion {
   double HeadAt(const Vec3& p_N, Vec3* gradient = nullptr) const;
 };
 
+// The second-order model of a field before its ramp about a point and a time t0, in space and time:
+// the WaveExpansion at t0 and the time rates of its elevation, head, gradients, Hessians and velocity,
+// with the second rates of the elevation and the head. What the hull pressure computes once and
+// reuses over the steps of an interval (hull_pressure.hpp). Of the third-order terms of a component
+// of wave number k and frequency w at distance R and time dt it has the (k R)^2 w dt ones (the
+// Hessians' rates), so it is off by (k R)^3 / 6 + k R (w dt)^2 / 2 + (w dt)^3 / 6 of its amplitude.
+struct WaveExpansionInTime {
+  WaveExpansion at;  // at t0, before the ramp
+  double t0 = 0;     // [s]
+  double elevation_rate = 0, elevation_rate2 = 0;  // d zeta / dt [m/s], d^2 zeta / dt^2 [m/s^2]
+  Eigen::Vector2d elevation_gradient_rate = Eigen::Vector2d::Zero();  // [1/s]
+  Eigen::Matrix2d elevation_hessian_rate = Eigen::Matrix2d::Zero();   // [1/(m s)]
+  double head_rate = 0, head_rate2 = 0;            // dq / dt [m/s], d^2 q / dt^2 [m/s^2]
+  Vec3 head_gradient_rate = Vec3::Zero();          // [1/s]
+  Mat3 head_hessian_rate = Mat3::Zero();           // [1/(m s)]
+  Vec3 acceleration_rate = Vec3::Zero();           // d^2 u / dt^2 [m/s^3]
+
+  // The expansion about the same point at time t, times the field's ramp r there.
+  WaveExpansion At(double t, double r) const;
+};
+
 // Which of a field's components an expansion sums: those with index in [begin, end) in order of
 // increasing wave number, and of them only the ones not yet decayed to 1 % of their amplitude
 // (e^{-k depth} >= 0.01) at `depth` [m] below the mean level, the shallowest depth the expansion serves
@@ -45,7 +67,7 @@ struct ComponentBand {
 // interface; concrete fields are values.
 class WaveField {
  public:
-  WaveField() = default;
+  WaveField();
   WaveField(const WaveField&) = delete;
   WaveField& operator=(const WaveField&) = delete;
   virtual ~WaveField() = default;
@@ -64,6 +86,16 @@ class WaveField {
   // left zero: the first-order model the per-cluster fallback linearises (hull_pressure.hpp), cheaper
   // than Expand for a field of many components; by default Expand's.
   virtual WaveExpansion ExpandToFirstOrder(const Vec3& p_N, double t) const { return Expand(p_N, t); }
+  // The space-time model of a band about (p, t0) before the ramp, into `e`; false (and `e` untouched)
+  // for a field that has no time rates, whose expansions cannot be reused over time.
+  virtual bool ExpandBandInTime(const Vec3& /*p_N*/, double /*t0*/, const ComponentBand&,
+                                WaveExpansionInTime* /*e*/) const {
+    return false;
+  }
+  // The factor the field is ramped in by at t: what WaveExpansionInTime::At takes.
+  virtual double Ramp(double /*t*/) const { return 1.0; }
+  // Distinct for every field a process creates: a cache of a field's expansions is keyed on it.
+  std::uint64_t Id() const { return id_; }
   // zeta at (x_j, y_j) and q at (x_j, y_j, z_j) for n NED points at once: by default point by point
   // through Elevation and DynamicHead; a field of many components does it faster.
   virtual void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
@@ -74,6 +106,9 @@ class WaveField {
   // True only for the plane zeta = 0: then the pressure is rho g z, linear in position, and whole
   // submerged parts of the hull integrate in closed form without any wave model.
   virtual bool IsCalm() const { return false; }
+
+ private:
+  std::uint64_t id_;
 };
 
 class CalmWater final : public WaveField {

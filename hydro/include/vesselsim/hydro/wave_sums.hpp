@@ -53,6 +53,15 @@ struct WaveSums {
   double u, v, w, ut, vt, wt;                                // orbital velocity (NED) and its rate
 };
 
+// The sums and their time rates at one time: what a space-time expansion reused over several steps
+// needs (hull_pressure.hpp). `rate` holds d/dt of every sum of `at` (its u, v, w repeat at's ut, vt,
+// wt, and its ut, vt, wt are the second rates of the velocity); ztt and qtt are the second rates of
+// the elevation and the head.
+struct WaveSumsInTime {
+  WaveSums at, rate;
+  double ztt, qtt;
+};
+
 // The elevation and the dynamic head with their gradients alone: 7 of WaveSums' 22 sums.
 struct WaveGradients {
   double z, zx, zy, q, qx, qy, qz;
@@ -61,6 +70,7 @@ struct WaveGradients {
 // At NED point (x, y, z) and time t, without the ramp.
 WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradients SumGradients(const ComponentArrays& c, double x, double y, double z, double t);
+WaveSumsInTime SumComponentsInTime(const ComponentArrays& c, double x, double y, double z, double t);
 // The elevation zeta at (x_j, y_j) and the dynamic head q at (x_j, y_j, z_j) of n points, without the
 // ramp: what the hull pressure needs at every vertex in seas too short for expansions.
 void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,
@@ -71,6 +81,8 @@ WaveSums SumComponentsScalar(const ComponentArrays& c, double x, double y, doubl
 WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradients SumGradientsScalar(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradients SumGradientsAvx2(const ComponentArrays& c, double x, double y, double z, double t);
+WaveSumsInTime SumComponentsInTimeScalar(const ComponentArrays& c, double x, double y, double z, double t);
+WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t);
 void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                     double t, double* zeta, double* q);
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
