@@ -524,13 +524,13 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
   // (tests/experiments/rao_sweep_test.cpp), whose frequency domain damps absolute velocity, is pinned
   // to it (a finding left open: issue 13's note).
   if (per_cluster_) {
-    for (const Cluster& g : groups_) {
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
       // Cheap cull before any wave model: the box cannot reach the highest crest.
-      if (OutOfReach(g, pose, reach)) {
+      if (OutOfReach(groups_[g], pose, reach)) {
         ++stats.dry_groups;
         continue;
       }
-      IntegrateGroupPerCluster(g, pose, waves, t, reach, sum, stats);
+      IntegrateGroupPerCluster(g, pose, waves, t, reach, scratch, sum, stats);
     }
     return;
   }
@@ -545,30 +545,51 @@ void HullPressureIntegrator::SetReuse(double lattice, double interval) {
   reuse_interval_ = interval;
 }
 
+HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at, double t) const {
+  ReuseCell c;
+  c.index = {std::llround(at.x() / reuse_lattice_), std::llround(at.y() / reuse_lattice_),
+             std::llround(at.z() / reuse_lattice_), std::llround(t / reuse_interval_)};
+  c.point = reuse_lattice_ * Vec3(static_cast<double>(c.index[0]), static_cast<double>(c.index[1]),
+                                  static_cast<double>(c.index[2]));
+  c.t0 = reuse_interval_ * static_cast<double>(c.index[3]);
+  return c;
+}
+
+template <class ExpandInTime>
+bool HullPressureIntegrator::Recall(Scratch::Reused& reused, const WaveField& waves, const ReuseCell& cell,
+                                    const ComponentBand& band, PressureStats& stats, const ExpandInTime& expand) {
+  if (reused.field == waves.Id() && reused.cell == cell.index && reused.begin == band.begin &&
+      reused.end == band.end && reused.depth == band.depth) {
+    return true;
+  }
+  const bool rates = expand(&reused.expansion);
+  reused.field = rates ? waves.Id() : 0;
+  reused.begin = band.begin;
+  reused.end = band.end;
+  reused.depth = band.depth;
+  reused.cell = cell.index;
+  if (rates) ++stats.fresh_expansions;
+  return rates;
+}
+
+namespace {
+constexpr double kHalfDiagonal = 0.8660254037844386;  // sqrt(3) / 2: of a lattice cell, per unit spacing
+}  // namespace
+
 WaveExpansion HullPressureIntegrator::ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at,
                                                     const WaveField& waves, double t, Scratch::Reused& reused,
                                                     PressureStats& stats) const {
   ++stats.wave_expansions;
   if (reuse_lattice_ > 0) {
-    const std::array<std::int64_t, 4> cell{std::llround(at.x() / reuse_lattice_), std::llround(at.y() / reuse_lattice_),
-                                           std::llround(at.z() / reuse_lattice_), std::llround(t / reuse_interval_)};
-    const Vec3 point = reuse_lattice_ * Vec3(static_cast<double>(cell[0]), static_cast<double>(cell[1]),
-                                             static_cast<double>(cell[2]));
+    const ReuseCell cell = CellOf(at, t);
     // The band's depth from the lattice point, so that the memo's key determines it: the station is
     // within half a diagonal of it.
-    const ComponentBand band{level.begin, level.end, point.z() - level.radius[s] - 0.8660254037844386 * reuse_lattice_};
-    if (reused.field != waves.Id() || reused.cell != cell || reused.begin != band.begin || reused.end != band.end ||
-        reused.depth != band.depth) {
-      const bool rates = waves.ExpandBandInTime(point, reuse_interval_ * static_cast<double>(cell[3]), band,
-                                                &reused.expansion);
-      reused.field = rates ? waves.Id() : 0;
-      reused.begin = band.begin;
-      reused.end = band.end;
-      reused.depth = band.depth;
-      reused.cell = cell;
-      if (rates) ++stats.fresh_expansions;
+    const ComponentBand band{level.begin, level.end, cell.point.z() - level.radius[s] - kHalfDiagonal * reuse_lattice_};
+    if (Recall(reused, waves, cell, band, stats, [&](WaveExpansionInTime* e) {
+          return waves.ExpandBandInTime(cell.point, cell.t0, band, e);
+        })) {
+      return reused.expansion.At(t, waves.Ramp(t));
     }
-    if (reused.field != 0) return reused.expansion.At(t, waves.Ramp(t));
   }
   ++stats.fresh_expansions;
   return waves.ExpandBand(at, t, ComponentBand{level.begin, level.end, at.z() - level.radius[s]});
@@ -802,20 +823,32 @@ void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveFiel
   for (std::size_t v : scratch.vertex) scratch.slot[v] = -1;
 }
 
-void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Pose& pose, const WaveField& waves,
-                                                      double t, double reach, Wrench& sum,
+void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const Pose& pose, const WaveField& waves,
+                                                      double t, double reach, Scratch& scratch, Wrench& sum,
                                                       PressureStats& stats) const {
-  // The exact field and its gradient at a box's centre, for seas whose shortest waves are short for the
-  // hull's groups.
-  const auto exact_at = [&](const Vec3& centre_B) {
-    return Linearise(waves.ExpandToFirstOrder(pose.R_NB * centre_B + pose.p_NB_N, t), centre_B, pose);
+  // The exact field and its gradient at a box's centre (with reuse, from its lattice point's space-time
+  // expansion, memoised in `reused`), for seas whose shortest waves are short for the hull's groups.
+  const auto exact_at = [&](const Vec3& centre_B, Scratch::Reused& reused) {
+    ++stats.wave_expansions;
+    const Vec3 at = pose.R_NB * centre_B + pose.p_NB_N;
+    if (reuse_lattice_ > 0) {
+      const ReuseCell cell = CellOf(at, t);
+      if (Recall(reused, waves, cell, ComponentBand{}, stats, [&](WaveExpansionInTime* e) {
+            return waves.ExpandToFirstOrderInTime(cell.point, cell.t0, e);
+          })) {
+        return Linearise(reused.expansion.At(t, waves.Ramp(t)), centre_B, pose);
+      }
+    }
+    ++stats.fresh_expansions;
+    return Linearise(waves.ExpandToFirstOrder(at, t), centre_B, pose);
   };
+  scratch.reused_clusters.resize(clusters_.size() + groups_.size());
+  const Cluster& g = groups_[group];
   WetSums unused;
   {
     // A group wholly below the depth where the short waves have died away takes one expansion.
-    ++stats.wave_expansions;
     // The pair is captured whole: clang before 16 cannot capture structured bindings in a lambda.
-    const auto at = exact_at(g.centre);
+    const auto at = exact_at(g.centre, scratch.reused_clusters[clusters_.size() + group]);
     const auto& depth = at.first;
     if (depth.At(g.centre) - depth.gradient.cwiseAbs().dot(g.half) >= deep_group_depth_) {
       IntegrateGroup<false>(g, [&](const Vec3&) { return at; }, sum, unused, stats);
@@ -828,8 +861,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(const Cluster& g, const Po
       ++stats.dry_clusters;
       continue;
     }
-    ++stats.wave_expansions;
-    const auto at = exact_at(c.centre);
+    const auto at = exact_at(c.centre, scratch.reused_clusters[ci]);
     Cluster single = c;  // a group of one cluster: the same classification and integration
     single.begin = ci;
     single.end = ci + 1;
@@ -900,7 +932,7 @@ WaveLevel HullPressureIntegrator::Level(std::size_t level) const {
 
 double HullPressureIntegrator::LevelError(std::size_t level, double k, double omega, const Pose& rest, double reach,
                                           double lift) const {
-  const double lattice_reach = 0.8660254037844386 * reuse_lattice_, wt = 0.5 * omega * reuse_interval_;
+  const double lattice_reach = kHalfDiagonal * reuse_lattice_, wt = 0.5 * omega * reuse_interval_;
   const DetailLevel& l = levels_.at(level);
   double area = 0, error = 0;
   for (std::size_t g = 0; g < groups_.size(); ++g) {

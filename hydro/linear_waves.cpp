@@ -230,6 +230,24 @@ WaveExpansion SecondOrderExpansion(const Vec3& p, const detail::WaveSums& s, dou
   e.acceleration = r * Vec3(s.ut, s.vt, s.wt);
   return e;
 }
+
+// The space-time model from the expansions of the sums and of their rates (whose velocity is the
+// acceleration's and whose acceleration the velocity's second rate) and the second rates of zeta and q.
+WaveExpansionInTime InTime(double t0, const WaveExpansion& at, const WaveExpansion& rate, double ztt, double qtt) {
+  WaveExpansionInTime e;
+  e.at = at;
+  e.t0 = t0;
+  e.elevation_rate = rate.elevation;
+  e.elevation_rate2 = ztt;
+  e.elevation_gradient_rate = rate.elevation_gradient;
+  e.elevation_hessian_rate = rate.elevation_hessian;
+  e.head_rate = rate.head;
+  e.head_rate2 = qtt;
+  e.head_gradient_rate = rate.head_gradient;
+  e.head_hessian_rate = rate.head_hessian;
+  e.acceleration_rate = rate.acceleration;
+  return e;
+}
 }  // namespace
 
 WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const ComponentBand& band) const {
@@ -244,30 +262,26 @@ WaveExpansion LinearWaveField::ExpandBand(const Vec3& p, double t, const Compone
 
 bool LinearWaveField::ExpandBandInTime(const Vec3& p, double t0, const ComponentBand& band,
                                        WaveExpansionInTime* e) const {
-  *e = WaveExpansionInTime{};
-  e->at.origin = p;
-  e->t0 = t0;
   detail::ComponentArrays arrays{};
-  if (!BandTable(band, &arrays)) return true;  // a still field
+  if (!BandTable(band, &arrays)) {  // a still field
+    *e = WaveExpansionInTime{};
+    e->at.origin = p;
+    e->t0 = t0;
+    return true;
+  }
   const detail::WaveSumsInTime s = detail::SumComponentsInTime(arrays, p.x(), p.y(), p.z(), t0);
-  e->at = SecondOrderExpansion(p, s.at, 1.0);
-  // The rates of every sum as an expansion of their own: its velocity is the acceleration's and its
-  // acceleration the second rate of the velocity.
-  const WaveExpansion rate = SecondOrderExpansion(p, s.rate, 1.0);
-  e->elevation_rate = rate.elevation;
-  e->elevation_rate2 = s.ztt;
-  e->elevation_gradient_rate = rate.elevation_gradient;
-  e->elevation_hessian_rate = rate.elevation_hessian;
-  e->head_rate = rate.head;
-  e->head_rate2 = s.qtt;
-  e->head_gradient_rate = rate.head_gradient;
-  e->head_hessian_rate = rate.head_hessian;
-  e->acceleration_rate = rate.acceleration;
+  *e = InTime(t0, SecondOrderExpansion(p, s.at, 1.0), SecondOrderExpansion(p, s.rate, 1.0), s.ztt, s.qtt);
   return true;
 }
 
 WaveExpansion LinearWaveField::ExpandToFirstOrder(const Vec3& p, double t) const {
   return FirstOrderExpansion(p, detail::SumGradients(table_.View(), p.x(), p.y(), p.z(), t), Ramp(t));
+}
+
+bool LinearWaveField::ExpandToFirstOrderInTime(const Vec3& p, double t0, WaveExpansionInTime* e) const {
+  const detail::WaveGradientsInTime s = detail::SumGradientsInTime(table_.View(), p.x(), p.y(), p.z(), t0);
+  *e = InTime(t0, FirstOrderExpansion(p, s.at, 1.0), FirstOrderExpansion(p, s.rate, 1.0), s.ztt, s.qtt);
+  return true;
 }
 
 void LinearWaveField::Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,

@@ -74,6 +74,10 @@ WaveSumsInTime SumComponentsInTimeScalar(const ComponentArrays& c, double x, dou
   return SumComponentsInTimeWith<double, ScalarMath>(c, x, y, z, t);
 }
 
+WaveGradientsInTime SumGradientsInTimeScalar(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumGradientsInTimeWith<double, ScalarMath>(c, x, y, z, t);
+}
+
 void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                     double t, double* zeta, double* q) {
   SumHeadsWith<double, ScalarMath>(c, x, y, z, n, t, zeta, q);
@@ -89,6 +93,9 @@ WaveGradients SumGradientsAvx2(const ComponentArrays& c, double x, double y, dou
 }
 WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
   return SumComponentsInTimeScalar(c, x, y, z, t);
+}
+WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumGradientsInTimeScalar(c, x, y, z, t);
 }
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                   double t, double* zeta, double* q) {
@@ -111,6 +118,10 @@ WaveGradients SumGradients(const ComponentArrays& c, double x, double y, double 
 
 WaveSumsInTime SumComponentsInTime(const ComponentArrays& c, double x, double y, double z, double t) {
   return HaveSimdWaveSums() ? SumComponentsInTimeAvx2(c, x, y, z, t) : SumComponentsInTimeScalar(c, x, y, z, t);
+}
+
+WaveGradientsInTime SumGradientsInTime(const ComponentArrays& c, double x, double y, double z, double t) {
+  return HaveSimdWaveSums() ? SumGradientsInTimeAvx2(c, x, y, z, t) : SumGradientsInTimeScalar(c, x, y, z, t);
 }
 
 void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,

@@ -54,6 +54,10 @@ WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, doubl
   return SumComponentsInTimeWith<__m256d, Avx2Math>(c, x, y, z, t);
 }
 
+WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
+  return SumGradientsInTimeWith<__m256d, Avx2Math>(c, x, y, z, t);
+}
+
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                   double t, double* zeta, double* q) {
   SumHeadsWith<__m256d, Avx2Math>(c, x, y, z, n, t, zeta, q);

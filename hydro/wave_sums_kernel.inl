@@ -155,6 +155,20 @@ WaveGradients SumGradientsWith(const ComponentArrays& c, double x, double y, dou
   return {M::Sum(s.z), M::Sum(s.zx), M::Sum(s.zy), M::Sum(s.q), M::Sum(s.qx), M::Sum(s.qy), M::Sum(s.qz)};
 }
 
+// The same with their time rates (SumGradientsInTime).
+template <class V, class M>
+WaveGradientsInTime SumGradientsInTimeWith(const ComponentArrays& c, double x, double y, double zp, double t) {
+  LaneSums<V> s = ZeroLaneSums<V, M>(), rates = s;
+  LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
+  const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
+  AddComponents<false, false, true, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s, &rates, &second);
+  AddComponents<true, false, true, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s, &rates, &second);
+  const auto gradients = [](const LaneSums<V>& l) {
+    return WaveGradients{M::Sum(l.z), M::Sum(l.zx), M::Sum(l.zy), M::Sum(l.q), M::Sum(l.qx), M::Sum(l.qy), M::Sum(l.qz)};
+  };
+  return {gradients(s), gradients(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
+}
+
 // zeta and q only, point by point (the hull pressure's per-vertex evaluation), with cos alone.
 template <bool kDeep, class V, class M>
 [[gnu::always_inline]] inline void AddHeads(const ComponentArrays& c, std::size_t begin, std::size_t end, V X, V Y,

@@ -453,7 +453,8 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& 
       j["wave_model"]["estimated_force_error"] = m.wave_estimated_error.force;
       j["wave_model"]["estimated_moment_error"] = m.wave_estimated_error.moment;
       j["wave_model"]["wrench_tolerance"] = m.wave_wrench_tolerance;
-      // The stations' expansions reused over a world lattice and intervals of time (hull_pressure.hpp).
+    }
+    if (m.pressure->ReuseLattice() > 0) {  // expansions reused over a world lattice and intervals of time
       j["wave_model"]["reuse_lattice_m"] = m.pressure->ReuseLattice();
       j["wave_model"]["reuse_interval_s"] = m.pressure->ReuseInterval();
     }

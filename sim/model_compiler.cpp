@@ -360,21 +360,25 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
   return choose(hi);
 }
 
-// The stations' space-time expansions are reused over a lattice of spacing 0.1 / k_max and intervals of
-// 0.25 / w_max (the sea's shortest wave and highest frequency, HullPressureIntegrator::SetReuse): a
-// station is then at most 0.087 rad of that wave's phase from its expansion's point, and an interval's
-// ends 0.125 rad from its middle, where the time terms left out of the model (k R (w dt)^2 / 2 and
-// (w dt)^3 / 6) are 0.8 % of k R and 0.03 %. bench/chop_bench.cpp: of the 52 stations of Tp 1.5 s chop,
-// 9 are summed a step, and it ran 116x against 66x every step; halving the lattice gave 83x, doubling
-// it 130x with the moment error 1.41 % -> 1.67 %, doubling the interval 126x with the same errors.
-// The levels are measured with the reuse on, so it is in every estimate.
+// The stations' (and the per-cluster fallback's) space-time expansions are reused over a lattice of
+// spacing 0.1 / k_max and intervals of 0.25 / w_max (the sea's shortest wave and highest frequency,
+// HullPressureIntegrator::SetReuse): a station is then at most 0.087 rad of that wave's phase from its
+// expansion's point, and an interval's ends 0.125 rad from its middle, where the time terms left out of
+// the model (k R (w dt)^2 / 2 and (w dt)^3 / 6) are 0.8 % of k R and 0.03 %. bench/chop_bench.cpp: of
+// the 52 stations of Tp 1.5 s chop, 9 are summed a step, and it ran 116x against 66x every step;
+// halving the lattice gave 83x, doubling it 130x with the moment error 1.41 % -> 1.67 %, doubling the
+// interval 126x with the same errors. The levels are measured with the reuse on, so it is in every
+// estimate.
+double ReuseLattice(const hydro::LinearWaveField& sea) {
+  double k_max = 0;
+  for (const auto& c : sea.components()) k_max = std::max(k_max, c.k);
+  return k_max > 0 ? 0.1 / k_max : 0.0;
+}
+
 void ReuseExpansions(hydro::HullPressureIntegrator& pressure, const hydro::LinearWaveField& sea) {
-  double k_max = 0, w_max = 0;
-  for (const auto& c : sea.components()) {
-    k_max = std::max(k_max, c.k);
-    w_max = std::max(w_max, c.omega);
-  }
-  if (k_max > 0 && w_max > 0) pressure.SetReuse(0.1 / k_max, 0.25 / w_max);
+  double w_max = 0;
+  for (const auto& c : sea.components()) w_max = std::max(w_max, c.omega);
+  if (ReuseLattice(sea) > 0 && w_max > 0) pressure.SetReuse(ReuseLattice(sea), 0.25 / w_max);
 }
 
 // Levels of detail: 4 to 128 stations about 15 % apart, and one per group, each carrying a band of the
@@ -432,7 +436,7 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   // some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one expansion:
   // the shallowest depth where the group linearisation's RMS error is within tolerance. (The groups
   // are the same in every mode, so the per-vertex integrator's group radius serves.)
-  const double group_radius = per_vertex->GroupRadius();
+  const double group_radius = per_vertex->GroupRadius() + 0.8660254037844386 * ReuseLattice(sea);
   const auto deep_error = [&](double depth) {
     double sum = 0;
     for (const auto& c : sea.components()) {
@@ -445,7 +449,12 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   double deep = 0;
   while (deep < 100 && deep_error(deep) > tolerance) deep += 0.01;
   auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
-  const double error = std::max(hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius()), deep_error(deep));
+  // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
+  // half a cell's diagonal from the centre, which the estimate adds to the cluster's radius.
+  ReuseExpansions(*per_cluster, sea);
+  const double lattice_reach = 0.8660254037844386 * per_cluster->ReuseLattice();
+  const double error = std::max(
+      hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius() + lattice_reach), deep_error(deep));
   return {per_cluster, "clusters", error, {}};
 }
 

@@ -289,15 +289,16 @@ TEST(FroudeKrylov, StationModelStaysWithinItsErrorBoundOnTheSwathHull) {
   RecordProperty("mean_force_error_N", std::to_string(typical));
 }
 
-TEST(FroudeKrylov, ReusedStationExpansionsArePureAndKeepTheModelsAccuracy) {
-  // The twin hull drifting and rocking for 1 s at 500 Hz in Tp 1.5 s chop, with its stations'
-  // expansions reused (SetReuse, with the compiler's lattice 0.1 / k_max and interval 0.25 / w_max):
+TEST(FroudeKrylov, ReusedExpansionsArePureAndKeepTheModelsAccuracy) {
+  // The twin hull drifting and rocking for 1 s at 500 Hz in Tp 1.5 s chop, with its expansions reused
+  // (SetReuse, with the compiler's lattice 0.1 / k_max and interval 0.25 / w_max), on 24 stations and
+  // in the per-cluster mode:
   // - every wrench is bit for bit the one a fresh scratch gives, so that a result depends on the pose
   //   and the time alone (what a copied State resuming exactly needs);
   // - most steps reuse their expansions;
   // - the reuse moves the wrench by a small part of the model's own error against the reference
-  //   evaluation at every vertex (each station then sits at most 0.087 rad of the shortest wave from
-  //   its expansion's point, and 0.125 rad of the highest frequency from its time).
+  //   evaluation at every vertex (each expansion's point is then at most 0.087 rad of the shortest
+  //   wave from where it is used, and its time 0.125 rad of the highest frequency).
   TriangleMesh hull;
   for (double y : {-0.4, 0.4}) {
     hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
@@ -312,41 +313,43 @@ TEST(FroudeKrylov, ReusedStationExpansionsArePureAndKeepTheModelsAccuracy) {
     k_max = std::max(k_max, c.k);
     w_max = std::max(w_max, c.omega);
   }
-  const HullPressureIntegrator plain(hull, 24);
-  HullPressureIntegrator reusing(hull, 24);
-  reusing.SetReuse(0.1 / k_max, 0.25 / w_max);
   const double rho_g = 1000 * kG;
-  HullPressureIntegrator::Scratch scratch;
-  std::size_t fresh = 0, expansions = 0;
-  double moved2 = 0, error2 = 0, waves2 = 0;
-  for (int i = 0; i < 500; ++i) {
-    const double t = 20 + 0.002 * i;
-    const Pose pose{RotationFromEuler(0.05 * std::sin(3 * t), 0.03 * std::cos(4 * t), 0.2 + 0.1 * t),
-                    Vec3(0.1 * t, 0.02 * std::sin(2 * t), -0.05 + 0.02 * std::sin(5 * t))};
-    PressureStats stats;
-    const Wrench w = reusing.PressureWrench(pose, rho_g, sea, t, &stats, &scratch);
-    const Wrench alone = reusing.PressureWrench(pose, rho_g, sea, t);
-    for (int j = 0; j < 3; ++j) {
-      ASSERT_EQ(w.force_B[j], alone.force_B[j]) << t;
-      ASSERT_EQ(w.torque_B[j], alone.torque_B[j]) << t;
+  for (int mode : {24, HullPressureIntegrator::kPerCluster}) {
+    const HullPressureIntegrator plain(hull, mode);
+    HullPressureIntegrator reusing(hull, mode);
+    reusing.SetReuse(0.1 / k_max, 0.25 / w_max);
+    HullPressureIntegrator::Scratch scratch;
+    std::size_t fresh = 0, expansions = 0;
+    double moved2 = 0, error2 = 0, waves2 = 0;
+    for (int i = 0; i < 500; ++i) {
+      const double t = 20 + 0.002 * i;
+      const Pose pose{RotationFromEuler(0.05 * std::sin(3 * t), 0.03 * std::cos(4 * t), 0.2 + 0.1 * t),
+                      Vec3(0.1 * t, 0.02 * std::sin(2 * t), -0.05 + 0.02 * std::sin(5 * t))};
+      PressureStats stats;
+      const Wrench w = reusing.PressureWrench(pose, rho_g, sea, t, &stats, &scratch);
+      const Wrench alone = reusing.PressureWrench(pose, rho_g, sea, t);
+      for (int j = 0; j < 3; ++j) {
+        ASSERT_EQ(w.force_B[j], alone.force_B[j]) << mode << " " << t;
+        ASSERT_EQ(w.torque_B[j], alone.torque_B[j]) << mode << " " << t;
+      }
+      fresh += stats.fresh_expansions;
+      expansions += stats.wave_expansions;
+      if (i % 25 != 0) continue;
+      const Wrench p = plain.PressureWrench(pose, rho_g, sea, t);
+      const Wrench exact = plain.PressureWrenchReference(pose, rho_g, sea, t);
+      const Wrench calm = plain.PressureWrench(pose, rho_g, CalmWater{}, t);
+      moved2 += (w.force_B - p.force_B).squaredNorm();
+      error2 += (p.force_B - exact.force_B).squaredNorm();
+      waves2 += (exact.force_B - calm.force_B).squaredNorm();
     }
-    fresh += stats.fresh_expansions;
-    expansions += stats.wave_expansions;
-    if (i % 25 != 0) continue;
-    const Wrench p = plain.PressureWrench(pose, rho_g, sea, t);
-    const Wrench exact = plain.PressureWrenchReference(pose, rho_g, sea, t);
-    const Wrench calm = plain.PressureWrench(pose, rho_g, CalmWater{}, t);
-    moved2 += (w.force_B - p.force_B).squaredNorm();
-    error2 += (p.force_B - exact.force_B).squaredNorm();
-    waves2 += (exact.force_B - calm.force_B).squaredNorm();
+    EXPECT_GT(expansions, 0u) << mode;
+    EXPECT_LT(fresh, expansions / 3) << mode;
+    if (std::getenv("VESSELSIM_PRINT_TABLES")) {
+      std::printf("reuse (%d): %zu of %zu expansions fresh; moved %.3g, model error %.3g of the waves' force (RMS)\n",
+                  mode, fresh, expansions, std::sqrt(moved2 / waves2), std::sqrt(error2 / waves2));
+    }
+    EXPECT_LT(std::sqrt(moved2), 0.25 * std::sqrt(error2)) << mode;
   }
-  EXPECT_GT(expansions, 0u);
-  EXPECT_LT(fresh, expansions / 3);
-  if (std::getenv("VESSELSIM_PRINT_TABLES")) {
-    std::printf("reuse: %zu of %zu expansions fresh; moved %.3g, model error %.3g of the waves' force (RMS)\n", fresh,
-                expansions, std::sqrt(moved2 / waves2), std::sqrt(error2 / waves2));
-  }
-  EXPECT_LT(std::sqrt(moved2), 0.25 * std::sqrt(error2));
 }
 
 TEST(FroudeKrylov, PerVertexModeIsTheReferenceEvaluationInRiverChop) {

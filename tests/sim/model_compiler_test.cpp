@@ -134,7 +134,10 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
     EXPECT_LE(m->wave_estimated_error.moment, m->wave_wrench_tolerance);
     EXPECT_GT(m->wave_estimated_error.moment, 0.0);  // measured, not assumed
     EXPECT_LE(m->wave_model_error_m, m->wave_model_tolerance_m);
-    // The expansions are reused over a lattice of 0.1 / k_max and intervals of 0.25 / w_max.
+  }
+  // Stations and clusters alike reuse their expansions over a lattice of 0.1 / k_max and intervals of
+  // 0.25 / w_max.
+  for (const auto* m : {swell.get(), chop.get(), short_chop.get()}) {
     const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m->waves.get());
     ASSERT_NE(sea, nullptr);
     EXPECT_DOUBLE_EQ(m->pressure->ReuseLattice(), 0.1 / sea->components().back().k);
@@ -142,7 +145,6 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
     for (const auto& c : sea->components()) w_max = std::max(w_max, c.omega);
     EXPECT_DOUBLE_EQ(m->pressure->ReuseInterval(), 0.25 / w_max);
   }
-  EXPECT_EQ(short_chop->pressure->ReuseLattice(), 0.0);  // the fallbacks expand no stations
   EXPECT_GT(chop->wave_stations, swell->wave_stations);
   EXPECT_EQ(short_chop->wave_method, "clusters");
   EXPECT_EQ(static_cast<std::size_t>(short_chop->wave_points), short_chop->pressure->ClusterCount());

@@ -133,6 +133,7 @@ class HullPressureIntegrator {
       WaveExpansionInTime expansion;
     };
     std::vector<Reused> reused;
+    std::vector<Reused> reused_clusters;  // per-cluster mode: per cluster, then per group
     // Per-vertex mode: the clusters a crest can reach, each vertex's slot in the point arrays (-1: not
     // needed this step; left all -1 after each call), the points in NED and the field there.
     std::vector<std::size_t> reached;
@@ -174,6 +175,7 @@ class HullPressureIntegrator {
   // share one sum over the components. The lattice is fixed in the world and the grid in time, so a
   // result depends on the pose and the time alone (a copied State resumes exactly). 0 (the default):
   // every station is expanded about itself at every call. Fields without time rates are never reused.
+  // In per-cluster mode the same holds for the first-order expansions about the clusters' centres.
   void SetReuse(double lattice, double interval);
   double ReuseLattice() const { return reuse_lattice_; }
   double ReuseInterval() const { return reuse_interval_; }
@@ -282,8 +284,8 @@ class HullPressureIntegrator {
   struct StationRun;
   void IntegrateRunInWaves(const StationRun& run, const Pose& pose, double reach, const std::vector<StationModel>& models,
                            Wrench& sum, PressureStats& stats) const;
-  void IntegrateGroupPerCluster(const Cluster& g, const Pose& pose, const WaveField& waves, double t, double reach,
-                                Wrench& sum, PressureStats& stats) const;
+  void IntegrateGroupPerCluster(std::size_t group, const Pose& pose, const WaveField& waves, double t, double reach,
+                                Scratch& scratch, Wrench& sum, PressureStats& stats) const;
   void IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach, Scratch& scratch,
                           Wrench& sum, PressureStats& stats) const;
   // Depth d = z + zeta and head h = z + q linearised about a body point from an expansion (its station's,
@@ -321,6 +323,18 @@ class HullPressureIntegrator {
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
   double deep_group_depth_ = 1e300;
   double reuse_lattice_ = 0, reuse_interval_ = 0;
+  // Reuse: the lattice point nearest a NED point and the middle of the interval of a time.
+  struct ReuseCell {
+    std::array<std::int64_t, 4> index;
+    Vec3 point;  // [m] NED
+    double t0;   // [s]
+  };
+  ReuseCell CellOf(const Vec3& at, double t) const;
+  // Whether `reused` holds the expansion of `waves` for (cell, band), computing it by `expand(&e)` if
+  // not: false for a field without time rates.
+  template <class ExpandInTime>
+  static bool Recall(Scratch::Reused& reused, const WaveField& waves, const ReuseCell& cell, const ComponentBand& band,
+                     PressureStats& stats, const ExpandInTime& expand);
   // The expansion of one station of `level` at NED point `at` (with reuse, of its lattice point,
   // memoised in `reused`).
   WaveExpansion ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at, const WaveField& waves, double t,

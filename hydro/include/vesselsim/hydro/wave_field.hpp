@@ -92,6 +92,11 @@ class WaveField {
                                 WaveExpansionInTime* /*e*/) const {
     return false;
   }
+  // The first-order model in space (ExpandToFirstOrder's) with its time rates, the Hessians and their
+  // rates left zero; false (and `e` untouched) for a field that has no time rates.
+  virtual bool ExpandToFirstOrderInTime(const Vec3& /*p_N*/, double /*t0*/, WaveExpansionInTime* /*e*/) const {
+    return false;
+  }
   // The factor the field is ramped in by at t: what WaveExpansionInTime::At takes.
   virtual double Ramp(double /*t*/) const { return 1.0; }
   // Distinct for every field a process creates: a cache of a field's expansions is keyed on it.

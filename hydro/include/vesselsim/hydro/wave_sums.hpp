@@ -67,10 +67,17 @@ struct WaveGradients {
   double z, zx, zy, q, qx, qy, qz;
 };
 
+// The same with their time rates, as WaveSumsInTime.
+struct WaveGradientsInTime {
+  WaveGradients at, rate;
+  double ztt, qtt;
+};
+
 // At NED point (x, y, z) and time t, without the ramp.
 WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradients SumGradients(const ComponentArrays& c, double x, double y, double z, double t);
 WaveSumsInTime SumComponentsInTime(const ComponentArrays& c, double x, double y, double z, double t);
+WaveGradientsInTime SumGradientsInTime(const ComponentArrays& c, double x, double y, double z, double t);
 // The elevation zeta at (x_j, y_j) and the dynamic head q at (x_j, y_j, z_j) of n points, without the
 // ramp: what the hull pressure needs at every vertex in seas too short for expansions.
 void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,
@@ -83,6 +90,8 @@ WaveGradients SumGradientsScalar(const ComponentArrays& c, double x, double y, d
 WaveGradients SumGradientsAvx2(const ComponentArrays& c, double x, double y, double z, double t);
 WaveSumsInTime SumComponentsInTimeScalar(const ComponentArrays& c, double x, double y, double z, double t);
 WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t);
+WaveGradientsInTime SumGradientsInTimeScalar(const ComponentArrays& c, double x, double y, double z, double t);
+WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t);
 void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                     double t, double* zeta, double* q);
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
