@@ -79,6 +79,30 @@ TEST(Simulator, TwoRunsOfOneScenarioAreBitIdentical) {
   EXPECT_EQ(x.q_NB.coeffs(), y.q_NB.coeffs());
 }
 
+TEST(Simulator, AStateCopiedInChopResumesIdenticallyThoughTheWaveExpansionsAreReused) {
+  // In Tp 1.5 s chop the stations' expansions are reused step to step (HullPressureIntegrator::SetReuse),
+  // memoised in the simulator. The memo only saves work: a fresh simulator, whose memo is empty,
+  // resumes a copied State to the bit.
+  const auto model = CompileText(
+      "name: chop_resume\nvessel:\n  from: " + testing::SourcePath("assets/vessels/paper_swath.yaml") +
+      "\nenvironment:\n  waves: {type: irregular, spectrum: jonswap, hs_m: 0.1, tp_s: 1.5, components: 64,"
+      " spreading_s: 4, direction_deg: 90, ramp_s: 1}\nsimulation: {dt_s: 0.002, duration_s: 4, seed: 3}\n");
+  ASSERT_EQ(model->wave_method, "stations");
+  ASSERT_GT(model->pressure->ReuseLattice(), 0.0);
+  Simulator s1(model);
+  State x = s1.InitialState();
+  for (int i = 0; i < 1000; ++i) s1.Step(x);
+  Simulator s2(model);
+  State y = x;
+  for (int i = 0; i < 500; ++i) {
+    s1.Step(x);
+    s2.Step(y);
+  }
+  EXPECT_EQ(x.p_NB_N, y.p_NB_N);
+  EXPECT_EQ(x.q_NB.coeffs(), y.q_NB.coeffs());
+  EXPECT_EQ(x.v_NB_N, y.v_NB_N);
+}
+
 TEST(Simulator, LightestBoatWithLargeAddedMassIsStableAtEveryShippedStep) {
   // The empty SWATH (19 kg) has heave and sway added mass of about its own mass; explicit
   // added-mass forces from a lagged acceleration would go unstable here (gz-sim #1462).
