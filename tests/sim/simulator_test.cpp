@@ -62,21 +62,27 @@ TEST(Simulator, CalmWaterDecayNeverGainsEnergy) {
   }
 }
 
-TEST(Simulator, TwoRunsOfOneScenarioAreBitIdentical) {
-  const auto model = CompileText(SwathScenario("{roll_deg: 7, pitch_deg: 3, heave_m: 0.02}", 2.5, 5));
-  const record::RunResult a = record::Run(model), b = record::Run(model);
-  EXPECT_EQ(a.log.ToText(), b.log.ToText());
-  // And a State copied mid-run resumes identically in another simulator.
+// A State copied after `before` steps resumes in a fresh simulator to the bit over `after` more.
+void ExpectACopiedStateResumesIdentically(const std::shared_ptr<const Model>& model, int before, int after) {
   Simulator s1(model), s2(model);
   State x = s1.InitialState();
-  for (int i = 0; i < 500; ++i) s1.Step(x);
+  for (int i = 0; i < before; ++i) s1.Step(x);
   State y = x;
-  for (int i = 0; i < 500; ++i) {
+  for (int i = 0; i < after; ++i) {
     s1.Step(x);
     s2.Step(y);
   }
   EXPECT_EQ(x.p_NB_N, y.p_NB_N);
   EXPECT_EQ(x.q_NB.coeffs(), y.q_NB.coeffs());
+  EXPECT_EQ(x.v_NB_N, y.v_NB_N);
+}
+
+TEST(Simulator, TwoRunsOfOneScenarioAreBitIdentical) {
+  const auto model = CompileText(SwathScenario("{roll_deg: 7, pitch_deg: 3, heave_m: 0.02}", 2.5, 5));
+  const record::RunResult a = record::Run(model), b = record::Run(model);
+  EXPECT_EQ(a.log.ToText(), b.log.ToText());
+  // And a State copied mid-run resumes identically in another simulator.
+  ExpectACopiedStateResumesIdentically(model, 500, 500);
 }
 
 TEST(Simulator, AStateCopiedInChopResumesIdenticallyThoughTheWaveExpansionsAreReused) {
@@ -89,18 +95,7 @@ TEST(Simulator, AStateCopiedInChopResumesIdenticallyThoughTheWaveExpansionsAreRe
       " spreading_s: 4, direction_deg: 90, ramp_s: 1}\nsimulation: {dt_s: 0.002, duration_s: 4, seed: 3}\n");
   ASSERT_EQ(model->wave_method, "stations");
   ASSERT_GT(model->pressure->ReuseLattice(), 0.0);
-  Simulator s1(model);
-  State x = s1.InitialState();
-  for (int i = 0; i < 1000; ++i) s1.Step(x);
-  Simulator s2(model);
-  State y = x;
-  for (int i = 0; i < 500; ++i) {
-    s1.Step(x);
-    s2.Step(y);
-  }
-  EXPECT_EQ(x.p_NB_N, y.p_NB_N);
-  EXPECT_EQ(x.q_NB.coeffs(), y.q_NB.coeffs());
-  EXPECT_EQ(x.v_NB_N, y.v_NB_N);
+  ExpectACopiedStateResumesIdentically(model, 1000, 500);
 }
 
 TEST(Simulator, LightestBoatWithLargeAddedMassIsStableAtEveryShippedStep) {
