@@ -557,38 +557,39 @@ HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at,
 
 template <class ExpandInTime>
 bool HullPressureIntegrator::Recall(Scratch::Reused& reused, const WaveField& waves, const ReuseCell& cell,
-                                    const ComponentBand& band, PressureStats& stats, const ExpandInTime& expand) {
-  if (reused.field == waves.Id() && reused.cell == cell.index && reused.begin == band.begin &&
+                                    const ComponentBand& band, bool first_order, PressureStats& stats,
+                                    const ExpandInTime& expand) const {
+  if (reused.field == waves.Id() && reused.first_order == first_order && reused.cell == cell.index &&
+      reused.lattice == reuse_lattice_ && reused.interval == reuse_interval_ && reused.begin == band.begin &&
       reused.end == band.end && reused.depth == band.depth) {
     return true;
   }
   const bool rates = expand(&reused.expansion);
   reused.field = rates ? waves.Id() : 0;
+  reused.first_order = first_order;
   reused.begin = band.begin;
   reused.end = band.end;
   reused.depth = band.depth;
+  reused.lattice = reuse_lattice_;
+  reused.interval = reuse_interval_;
   reused.cell = cell.index;
   if (rates) ++stats.fresh_expansions;
   return rates;
 }
 
-namespace {
-constexpr double kHalfDiagonal = 0.8660254037844386;  // sqrt(3) / 2: of a lattice cell, per unit spacing
-}  // namespace
-
 WaveExpansion HullPressureIntegrator::ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at,
-                                                    const WaveField& waves, double t, Scratch::Reused& reused,
+                                                    const WaveField& waves, double t, Scratch::Reused* reused,
                                                     PressureStats& stats) const {
   ++stats.wave_expansions;
-  if (reuse_lattice_ > 0) {
+  if (reused) {
     const ReuseCell cell = CellOf(at, t);
     // The band's depth from the lattice point, so that the memo's key determines it: the station is
     // within half a diagonal of it.
-    const ComponentBand band{level.begin, level.end, cell.point.z() - level.radius[s] - kHalfDiagonal * reuse_lattice_};
-    if (Recall(reused, waves, cell, band, stats, [&](WaveExpansionInTime* e) {
+    const ComponentBand band{level.begin, level.end, cell.point.z() - level.radius[s] - ReuseReach()};
+    if (Recall(*reused, waves, cell, band, false, stats, [&](WaveExpansionInTime* e) {
           return waves.ExpandBandInTime(cell.point, cell.t0, band, e);
         })) {
-      return reused.expansion.At(t, waves.Ramp(t));
+      return reused->expansion.At(t, waves.Ramp(t));
     }
   }
   ++stats.fresh_expansions;
@@ -599,7 +600,7 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
                                               Scratch& scratch, PressureStats& stats) const {
   std::vector<StationModel>& models = scratch.models;
   models.resize(levels_.back().offset + levels_.back().stations.size());
-  scratch.reused.resize(models.size());
+  if (reuse_lattice_ > 0) scratch.reused.resize(models.size());
   const Mat3& R = pose.R_NB;
   const Eigen::Matrix<double, 2, 3> horizontal = R.topRows<2>();
   for (const DetailLevel& level : levels_) {
@@ -611,7 +612,8 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
       const Vec3 at = R * level.stations[s] + pose.p_NB_N;
       // A station farther above the mean level than any wave can reach serves only dry groups.
       if (level.radius[s] < 0 || at.z() + reach + level.radius[s] < 0) continue;
-      const WaveExpansion e = ExpandStation(level, s, at, waves, t, scratch.reused[level.offset + s], stats);
+      Scratch::Reused* memo = reuse_lattice_ > 0 ? &scratch.reused[level.offset + s] : nullptr;
+      const WaveExpansion e = ExpandStation(level, s, at, waves, t, memo, stats);
       // The expansion about its origin o (the station, or its lattice point) as quadratics in body
       // coordinates r, at NED point R r + p:
       // f(r) = f(o) + grad f . (R r + delta) + (R r + delta)^T H (R r + delta) / 2, delta = p - o.
@@ -624,7 +626,9 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
       model.head = QuadraticField::From(e.head + e.head_gradient.dot(delta) + 0.5 * delta.dot(e.head_hessian * delta),
                                         R.transpose() * (e.head_gradient + e.head_hessian * delta),
                                         R.transpose() * e.head_hessian * R);
-      if (at.z() + e.ElevationAt(at) > 0) {  // a wet station: the water moves the hull there
+      // A wet station: the water moves the hull there. With reuse the velocity is its expansion's point's,
+      // up to 0.087 rad of the shortest wave away (the velocity's gradient is not summed).
+      if (at.z() + e.ElevationAt(at) > 0) {
         velocity += e.velocity;
         acceleration += e.acceleration;
         ++wet_stations;
@@ -827,28 +831,29 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
                                                       double t, double reach, Scratch& scratch, Wrench& sum,
                                                       PressureStats& stats) const {
   // The exact field and its gradient at a box's centre (with reuse, from its lattice point's space-time
-  // expansion, memoised in `reused`), for seas whose shortest waves are short for the hull's groups.
-  const auto exact_at = [&](const Vec3& centre_B, Scratch::Reused& reused) {
+  // expansion, memoised in its slot of `scratch.reused_clusters`: the cluster's, or after them the
+  // group's), for seas whose shortest waves are short for the hull's groups.
+  const auto exact_at = [&](const Vec3& centre_B, std::size_t slot) {
     ++stats.wave_expansions;
     const Vec3 at = pose.R_NB * centre_B + pose.p_NB_N;
     if (reuse_lattice_ > 0) {
       const ReuseCell cell = CellOf(at, t);
-      if (Recall(reused, waves, cell, ComponentBand{}, stats, [&](WaveExpansionInTime* e) {
+      if (Recall(scratch.reused_clusters[slot], waves, cell, ComponentBand{}, true, stats, [&](WaveExpansionInTime* e) {
             return waves.ExpandToFirstOrderInTime(cell.point, cell.t0, e);
           })) {
-        return Linearise(reused.expansion.At(t, waves.Ramp(t)), centre_B, pose);
+        return Linearise(scratch.reused_clusters[slot].expansion.At(t, waves.Ramp(t)), centre_B, pose);
       }
     }
     ++stats.fresh_expansions;
     return Linearise(waves.ExpandToFirstOrder(at, t), centre_B, pose);
   };
-  scratch.reused_clusters.resize(clusters_.size() + groups_.size());
+  if (reuse_lattice_ > 0) scratch.reused_clusters.resize(clusters_.size() + groups_.size());
   const Cluster& g = groups_[group];
   WetSums unused;
   {
     // A group wholly below the depth where the short waves have died away takes one expansion.
     // The pair is captured whole: clang before 16 cannot capture structured bindings in a lambda.
-    const auto at = exact_at(g.centre, scratch.reused_clusters[clusters_.size() + group]);
+    const auto at = exact_at(g.centre, clusters_.size() + group);
     const auto& depth = at.first;
     if (depth.At(g.centre) - depth.gradient.cwiseAbs().dot(g.half) >= deep_group_depth_) {
       IntegrateGroup<false>(g, [&](const Vec3&) { return at; }, sum, unused, stats);
@@ -861,7 +866,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
       ++stats.dry_clusters;
       continue;
     }
-    const auto at = exact_at(c.centre, scratch.reused_clusters[ci]);
+    const auto at = exact_at(c.centre, ci);
     Cluster single = c;  // a group of one cluster: the same classification and integration
     single.begin = ci;
     single.end = ci + 1;
@@ -932,7 +937,7 @@ WaveLevel HullPressureIntegrator::Level(std::size_t level) const {
 
 double HullPressureIntegrator::LevelError(std::size_t level, double k, double omega, const Pose& rest, double reach,
                                           double lift) const {
-  const double lattice_reach = kHalfDiagonal * reuse_lattice_, wt = 0.5 * omega * reuse_interval_;
+  const double lattice_reach = ReuseReach(), wt = 0.5 * omega * reuse_interval_;
   const DetailLevel& l = levels_.at(level);
   double area = 0, error = 0;
   for (std::size_t g = 0; g < groups_.size(); ++g) {

@@ -365,10 +365,11 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
 // HullPressureIntegrator::SetReuse): a station is then at most 0.087 rad of that wave's phase from its
 // expansion's point, and an interval's ends 0.125 rad from its middle, where the time terms left out of
 // the model (k R (w dt)^2 / 2 and (w dt)^3 / 6) are 0.8 % of k R and 0.03 %. bench/chop_bench.cpp: of
-// the 52 stations of Tp 1.5 s chop, 9 are summed a step, and it ran 116x against 66x every step;
+// the 52 stations of Tp 1.5 s chop, 9 are summed a step, and it ran 115x against 66x every step;
 // halving the lattice gave 83x, doubling it 130x with the moment error 1.41 % -> 1.67 %, doubling the
-// interval 126x with the same errors. The levels are measured with the reuse on, so it is in every
-// estimate.
+// interval 126x with the same errors. The levels are measured with the reuse on (the lattice offsets
+// of the four poses, the time offsets of the quarter-period samples; the samples at t = 0 sit on an
+// interval's middle), and LevelError bounds both.
 double ReuseLattice(const hydro::LinearWaveField& sea) {
   double k_max = 0;
   for (const auto& c : sea.components()) k_max = std::max(k_max, c.k);
@@ -436,7 +437,8 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   // some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one expansion:
   // the shallowest depth where the group linearisation's RMS error is within tolerance. (The groups
   // are the same in every mode, so the per-vertex integrator's group radius serves.)
-  const double group_radius = per_vertex->GroupRadius() + 0.8660254037844386 * ReuseLattice(sea);
+  const double group_radius =
+      per_vertex->GroupRadius() + hydro::HullPressureIntegrator::kReuseReachPerLattice * ReuseLattice(sea);
   const auto deep_error = [&](double depth) {
     double sum = 0;
     for (const auto& c : sea.components()) {
@@ -452,7 +454,9 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
   // half a cell's diagonal from the centre, which the estimate adds to the cluster's radius.
   ReuseExpansions(*per_cluster, sea);
-  const double lattice_reach = 0.8660254037844386 * per_cluster->ReuseLattice();
+  // (The time terms, third order here, are left out: k r (w dt)^2 / 2 and (w dt)^3 / 6 are 0.8 % of k r
+  // and 0.03 % for the shortest wave.)
+  const double lattice_reach = per_cluster->ReuseReach();
   const double error = std::max(
       hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius() + lattice_reach), deep_error(deep));
   return {per_cluster, "clusters", error, {}};

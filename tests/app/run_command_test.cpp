@@ -194,8 +194,8 @@ TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
     EXPECT_LE(w[key].get<double>(), w["wrench_tolerance"].get<double>()) << key;
   }
   // The stations' expansions reused over a lattice and intervals of time (hull_pressure.hpp).
-  EXPECT_GT(w["reuse_lattice_m"].get<double>(), 0.0);
-  EXPECT_GT(w["reuse_interval_s"].get<double>(), 0.0);
+  EXPECT_GT(w.at("reuse_lattice_m").get<double>(), 0.0);
+  EXPECT_GT(w.at("reuse_interval_s").get<double>(), 0.0);
 }
 
 // A second run into a folder that a live run holds is refused, before it simulates anything.

@@ -296,7 +296,7 @@ TEST(FroudeKrylov, ReusedExpansionsArePureAndKeepTheModelsAccuracy) {
   // - every wrench is bit for bit the one a fresh scratch gives, so that a result depends on the pose
   //   and the time alone (what a copied State resuming exactly needs);
   // - most steps reuse their expansions;
-  // - the reuse moves the wrench by a small part of the model's own error against the reference
+  // - the reuse moves the force by a small part of the model's own error against the reference
   //   evaluation at every vertex (each expansion's point is then at most 0.087 rad of the shortest
   //   wave from where it is used, and its time 0.125 rad of the highest frequency).
   TriangleMesh hull;
@@ -349,6 +349,14 @@ TEST(FroudeKrylov, ReusedExpansionsArePureAndKeepTheModelsAccuracy) {
                   mode, fresh, expansions, std::sqrt(moved2 / waves2), std::sqrt(error2 / waves2));
     }
     EXPECT_LT(std::sqrt(moved2), 0.25 * std::sqrt(error2)) << mode;
+    // The memo is keyed on the lattice and interval too: near the world's origin the cells of a lattice
+    // 1 % coarser mostly have the same indices, and the same scratch gives what a fresh one does.
+    HullPressureIntegrator coarser(hull, mode);
+    coarser.SetReuse(0.101 / k_max, 0.25 / w_max);
+    const Pose near{RotationFromEuler(0.02, 0.01, 0.3), Vec3(0.01, -0.02, -0.05)};
+    reusing.PressureWrench(near, rho_g, sea, 20.5, nullptr, &scratch);
+    const Wrench shared = coarser.PressureWrench(near, rho_g, sea, 20.5, nullptr, &scratch);
+    EXPECT_EQ(shared.force_B, coarser.PressureWrench(near, rho_g, sea, 20.5).force_B) << mode;
   }
 }
 

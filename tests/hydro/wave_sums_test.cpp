@@ -94,9 +94,9 @@ TEST(WaveSums, TimeRatesAreTheSumsDerivativesInTime) {
     const detail::ComponentTable table = Table(components, depth);
     for (const Vec3& p : {Vec3(0.3, -0.7, 0.2), Vec3(-1.1, 0.4, -0.05)}) {
       const double t = 123.4, h = 1e-4, h2 = 1e-3;
-      double scale = 0;  // of the terms of the rates: a (1 + k + w)^2 w e^{k |z|}
+      double scale = 0;  // of the terms of the rates: a (1 + k + w)^2 w e^{-k z} (above the mean level)
       for (const auto& c : components) {
-        scale += c.amplitude * std::pow(1 + c.k + c.omega, 2) * c.omega * std::exp(c.k * std::abs(p.z()));
+        scale += c.amplitude * std::pow(1 + c.k + c.omega, 2) * c.omega * std::exp(c.k * std::max(0.0, -p.z()));
       }
       const auto sums = [&](double at) { return Fields(detail::SumComponentsScalar(table.View(), p.x(), p.y(), p.z(), at)); };
       const auto now = sums(t), later = sums(t + h), earlier = sums(t - h);

@@ -62,7 +62,7 @@ struct PressureStats {
   std::size_t dry_clusters = 0;      // skipped
   std::size_t clipped_clusters = 0;  // integrated triangle by triangle
   std::size_t clipped_triangles = 0;  // in clipped clusters, whether the waterline crosses them or not
-  std::size_t wave_expansions = 0;   // stations where the wave field was expanded
+  std::size_t wave_expansions = 0;   // stations (or clusters) whose expansion was used
   std::size_t fresh_expansions = 0;  // of those, summed afresh this call (the rest reused, SetReuse)
   std::size_t wave_points = 0;       // vertices where it was summed exactly (per-vertex mode)
   // Mean orbital velocity and acceleration of the water over the wet stations [m/s, m/s^2], NED: what
@@ -122,13 +122,16 @@ class HullPressureIntegrator {
   // Copyable; one per thread that evaluates.
   struct Scratch {
     std::vector<StationModel> models;  // stations mode: every level's stations
-    // Per station, the last space-time expansion it took (SetReuse) and what it was of: the field, the
-    // band and the lattice point and time; a pure memo, so that a result never depends on what came
+    // Per station, the last space-time expansion it took (SetReuse) and all that it is a function of:
+    // the field, its order, the band, the lattice and interval and the cell. A pure memo: an entry is
+    // used only where it is what a fresh expansion would give, so a result never depends on what came
     // before it.
     struct Reused {
       std::uint64_t field = 0;  // WaveField::Id, 0: none
+      bool first_order = false;  // ExpandToFirstOrderInTime's, else ExpandBandInTime's
       std::size_t begin = 0, end = 0;
       double depth = 0;
+      double lattice = 0, interval = 0;
       std::array<std::int64_t, 4> cell{};  // lattice point and interval
       WaveExpansionInTime expansion;
     };
@@ -179,6 +182,9 @@ class HullPressureIntegrator {
   void SetReuse(double lattice, double interval);
   double ReuseLattice() const { return reuse_lattice_; }
   double ReuseInterval() const { return reuse_interval_; }
+  // How far an expansion's point can be from where it is used: half the lattice cell's diagonal [m].
+  static constexpr double kReuseReachPerLattice = 0.8660254037844386;  // sqrt(3) / 2
+  double ReuseReach() const { return kReuseReachPerLattice * reuse_lattice_; }
   bool PerVertex() const { return per_vertex_; }
   bool PerCluster() const { return per_cluster_; }
   std::size_t ClusterCount() const { return clusters_.size(); }
@@ -333,12 +339,12 @@ class HullPressureIntegrator {
   // Whether `reused` holds the expansion of `waves` for (cell, band), computing it by `expand(&e)` if
   // not: false for a field without time rates.
   template <class ExpandInTime>
-  static bool Recall(Scratch::Reused& reused, const WaveField& waves, const ReuseCell& cell, const ComponentBand& band,
-                     PressureStats& stats, const ExpandInTime& expand);
+  bool Recall(Scratch::Reused& reused, const WaveField& waves, const ReuseCell& cell, const ComponentBand& band,
+              bool first_order, PressureStats& stats, const ExpandInTime& expand) const;
   // The expansion of one station of `level` at NED point `at` (with reuse, of its lattice point,
-  // memoised in `reused`).
+  // memoised in `reused`; null without reuse).
   WaveExpansion ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at, const WaveField& waves, double t,
-                              Scratch::Reused& reused, PressureStats& stats) const;
+                              Scratch::Reused* reused, PressureStats& stats) const;
 };
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,

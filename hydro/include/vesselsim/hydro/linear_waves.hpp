@@ -57,7 +57,8 @@ struct SeaSpec {
 std::vector<WaveComponent> DrawSea(const SeaSpec& sea, double depth, double g);
 
 // The sum of components over water of depth `depth`, ramped in over `ramp_time` with
-// (1 - cos(pi t / T)) / 2 so a run does not start with a shock. Copyable value.
+// (1 - cos(pi t / T)) / 2 so a run does not start with a shock. Not copyable (WaveField): each field
+// has its own Id.
 class LinearWaveField final : public WaveField {
  public:
   LinearWaveField(std::vector<WaveComponent> components, double depth, double ramp_time);
