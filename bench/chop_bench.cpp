@@ -4,7 +4,8 @@
 // (HullPressureIntegrator::PressureWrenchReference) on the states the run passes through: RMS of the
 // difference over RMS of the exact wrench's fluctuation, force and moment. Counters: real_time_factor
 // (simulated seconds per CPU second), force_error and moment_error (fractions), wave_points (wave
-// expansions per step, averaged).
+// expansions or vertices per step, averaged) and fresh_expansions (of the expansions, those summed
+// afresh rather than reused, HullPressureIntegrator::SetReuse).
 //
 // `vesselsim_bench_chop --scaling=DIR` instead writes how the cost grows (issue 13): the real-time
 // factor against the number of components (16 to 1,024), against the hull's triangles (about 1k to
