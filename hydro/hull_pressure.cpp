@@ -524,6 +524,7 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
   // (tests/experiments/rao_sweep_test.cpp), whose frequency domain damps absolute velocity, is pinned
   // to it (a finding left open: issue 13's note).
   if (per_cluster_) {
+    if (reuse_lattice_ > 0) scratch.reused_clusters.resize(clusters_.size() + groups_.size());
     for (std::size_t g = 0; g < groups_.size(); ++g) {
       // Cheap cull before any wave model: the box cannot reach the highest crest.
       if (OutOfReach(groups_[g], pose, reach)) {
@@ -847,7 +848,6 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
     ++stats.fresh_expansions;
     return Linearise(waves.ExpandToFirstOrder(at, t), centre_B, pose);
   };
-  if (reuse_lattice_ > 0) scratch.reused_clusters.resize(clusters_.size() + groups_.size());
   const Cluster& g = groups_[group];
   WetSums unused;
   {

@@ -114,14 +114,13 @@ LaneSums<V> ZeroLaneSums() {
           zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero};
 }
 
-// All components, the finite-depth lanes and then the deep ones.
-template <bool kSecondOrder, class V, class M>
-LaneSums<V> AddAllComponents(const ComponentArrays& c, double x, double y, double zp, double t) {
-  LaneSums<V> s = ZeroLaneSums<V, M>();
+// All components, the finite-depth lanes and then the deep ones (AddComponents).
+template <bool kSecondOrder, bool kRates, class V, class M>
+void AddAllComponents(const ComponentArrays& c, double x, double y, double zp, double t, LaneSums<V>& s,
+                      LaneSums<V>* rates = nullptr, LaneSecondRates<V>* second = nullptr) {
   const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
-  AddComponents<false, kSecondOrder, false, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s);
-  AddComponents<true, kSecondOrder, false, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s);
-  return s;
+  AddComponents<false, kSecondOrder, kRates, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s, rates, second);
+  AddComponents<true, kSecondOrder, kRates, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s, rates, second);
 }
 
 template <class V, class M>
@@ -133,8 +132,15 @@ WaveSums Reduce(const LaneSums<V>& s) {
 }
 
 template <class V, class M>
+WaveGradients ReduceGradients(const LaneSums<V>& s) {
+  return {M::Sum(s.z), M::Sum(s.zx), M::Sum(s.zy), M::Sum(s.q), M::Sum(s.qx), M::Sum(s.qy), M::Sum(s.qz)};
+}
+
+template <class V, class M>
 WaveSums SumComponentsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
-  return Reduce<V, M>(AddAllComponents<true, V, M>(c, x, y, zp, t));
+  LaneSums<V> s = ZeroLaneSums<V, M>();
+  AddAllComponents<true, false, V, M>(c, x, y, zp, t, s);
+  return Reduce<V, M>(s);
 }
 
 // The sums and their time rates (SumComponentsInTime).
@@ -142,17 +148,16 @@ template <class V, class M>
 WaveSumsInTime SumComponentsInTimeWith(const ComponentArrays& c, double x, double y, double zp, double t) {
   LaneSums<V> s = ZeroLaneSums<V, M>(), rates = s;
   LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
-  const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
-  AddComponents<false, true, true, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s, &rates, &second);
-  AddComponents<true, true, true, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s, &rates, &second);
+  AddAllComponents<true, true, V, M>(c, x, y, zp, t, s, &rates, &second);
   return {Reduce<V, M>(s), Reduce<V, M>(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
 }
 
 // zeta and q with their gradients alone: the first-order model of the per-cluster fallback.
 template <class V, class M>
 WaveGradients SumGradientsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
-  const LaneSums<V> s = AddAllComponents<false, V, M>(c, x, y, zp, t);
-  return {M::Sum(s.z), M::Sum(s.zx), M::Sum(s.zy), M::Sum(s.q), M::Sum(s.qx), M::Sum(s.qy), M::Sum(s.qz)};
+  LaneSums<V> s = ZeroLaneSums<V, M>();
+  AddAllComponents<false, false, V, M>(c, x, y, zp, t, s);
+  return ReduceGradients<V, M>(s);
 }
 
 // The same with their time rates (SumGradientsInTime).
@@ -160,13 +165,8 @@ template <class V, class M>
 WaveGradientsInTime SumGradientsInTimeWith(const ComponentArrays& c, double x, double y, double zp, double t) {
   LaneSums<V> s = ZeroLaneSums<V, M>(), rates = s;
   LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
-  const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
-  AddComponents<false, false, true, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s, &rates, &second);
-  AddComponents<true, false, true, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s, &rates, &second);
-  const auto gradients = [](const LaneSums<V>& l) {
-    return WaveGradients{M::Sum(l.z), M::Sum(l.zx), M::Sum(l.zy), M::Sum(l.q), M::Sum(l.qx), M::Sum(l.qy), M::Sum(l.qz)};
-  };
-  return {gradients(s), gradients(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
+  AddAllComponents<false, true, V, M>(c, x, y, zp, t, s, &rates, &second);
+  return {ReduceGradients<V, M>(s), ReduceGradients<V, M>(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
 }
 
 // zeta and q only, point by point (the hull pressure's per-vertex evaluation), with cos alone.

@@ -370,16 +370,21 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
 // interval 126x with the same errors. The levels are measured with the reuse on (the lattice offsets
 // of the four poses, the time offsets of the quarter-period samples; the samples at t = 0 sit on an
 // interval's middle), and LevelError bounds both.
-double ReuseLattice(const hydro::LinearWaveField& sea) {
-  double k_max = 0;
-  for (const auto& c : sea.components()) k_max = std::max(k_max, c.k);
-  return k_max > 0 ? 0.1 / k_max : 0.0;
+struct Reuse {
+  double lattice = 0, interval = 0;  // [m], [s]; 0: none (a sea without components)
+};
+Reuse ReuseFor(const hydro::LinearWaveField& sea) {
+  double k_max = 0, w_max = 0;
+  for (const auto& c : sea.components()) {
+    k_max = std::max(k_max, c.k);
+    w_max = std::max(w_max, c.omega);
+  }
+  return k_max > 0 && w_max > 0 ? Reuse{0.1 / k_max, 0.25 / w_max} : Reuse{};
 }
 
 void ReuseExpansions(hydro::HullPressureIntegrator& pressure, const hydro::LinearWaveField& sea) {
-  double w_max = 0;
-  for (const auto& c : sea.components()) w_max = std::max(w_max, c.omega);
-  if (ReuseLattice(sea) > 0 && w_max > 0) pressure.SetReuse(ReuseLattice(sea), 0.25 / w_max);
+  const Reuse r = ReuseFor(sea);
+  pressure.SetReuse(r.lattice, r.interval);
 }
 
 // Levels of detail: 4 to 128 stations about 15 % apart, and one per group, each carrying a band of the
@@ -437,8 +442,12 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   // some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one expansion:
   // the shallowest depth where the group linearisation's RMS error is within tolerance. (The groups
   // are the same in every mode, so the per-vertex integrator's group radius serves.)
-  const double group_radius =
-      per_vertex->GroupRadius() + hydro::HullPressureIntegrator::kReuseReachPerLattice * ReuseLattice(sea);
+  // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
+  // half a cell's diagonal from the centre, which the estimates add to the group's and cluster's radii.
+  // (The time terms, third order here, are left out: k r (w dt)^2 / 2 and (w dt)^3 / 6 are 0.8 % of k r
+  // and 0.03 % for the shortest wave.)
+  const double lattice_reach = hydro::HullPressureIntegrator::kReuseReachPerLattice * ReuseFor(sea).lattice;
+  const double group_radius = per_vertex->GroupRadius() + lattice_reach;
   const auto deep_error = [&](double depth) {
     double sum = 0;
     for (const auto& c : sea.components()) {
@@ -451,12 +460,7 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   double deep = 0;
   while (deep < 100 && deep_error(deep) > tolerance) deep += 0.01;
   auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
-  // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
-  // half a cell's diagonal from the centre, which the estimate adds to the cluster's radius.
   ReuseExpansions(*per_cluster, sea);
-  // (The time terms, third order here, are left out: k r (w dt)^2 / 2 and (w dt)^3 / 6 are 0.8 % of k r
-  // and 0.03 % for the shortest wave.)
-  const double lattice_reach = per_cluster->ReuseReach();
   const double error = std::max(
       hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius() + lattice_reach), deep_error(deep));
   return {per_cluster, "clusters", error, {}};
