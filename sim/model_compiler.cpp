@@ -361,29 +361,42 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
 }
 
 // The stations' (and the per-cluster fallback's) space-time expansions are reused over a lattice of
-// spacing 0.1 / k_max and intervals of 0.25 / w_max (the sea's shortest wave and highest frequency,
-// HullPressureIntegrator::SetReuse): a station is then at most 0.087 rad of that wave's phase from its
-// expansion's point, and an interval's ends 0.125 rad from its middle, where the time terms left out of
-// the model (k R (w dt)^2 / 2 and (w dt)^3 / 6) are 0.8 % of k R and 0.03 %. bench/chop_bench.cpp: of
-// the 52 stations of Tp 1.5 s chop, 9 are summed a step, and it ran 115x against 66x every step;
-// halving the lattice gave 83x, doubling it 130x with the moment error 1.41 % -> 1.67 %, doubling the
-// interval 126x with the same errors. The levels are measured with the reuse on (the lattice offsets
-// of the four poses, the time offsets of the quarter-period samples; the samples at t = 0 sit on an
-// interval's middle), and LevelError bounds both.
+// spacing 0.1 / k_max (the sea's shortest wave, HullPressureIntegrator::SetReuse) and intervals of
+// 0.25 / w: a station is then at most 0.087 rad of that wave's phase from its expansion's point, and an
+// interval's ends 0.125 rad of w from its middle. The time terms left out of the model are k R (w dt)^2
+// / 2 and (w dt)^3 / 6 of each component's amplitude: for the stations, whose estimate bounds them
+// component by component (LevelError), w is the amplitude-weighted cubic mean frequency (sum a w^3 /
+// sum a)^(1/3), the one at which the sea's (w dt)^3 terms add up as they would at one frequency; for
+// the fallback, whose estimate leaves them out, the highest frequency w_max, where they are 0.8 % of k R
+// and 0.03 %. The levels are measured with the reuse on (the lattice offsets of the four poses, the time
+// offsets of the quarter-period samples; the samples at t = 0 sit on an interval's middle).
+// bench/chop_bench.cpp, Tp 1.5 s chop: with intervals of 0.25 / w_max, 8.4 of its 52 stations were
+// summed a step, and it ran 115x against 66x every step; halving the lattice gave 83x, doubling it 130x
+// with the moment error 1.41 % -> 1.67 %. With 0.25 / w (0.46 / w_max there): 5.0 summed a step, 130x,
+// the moment error 1.42 % (Tp 2 s 136x -> 146x, 0.7 % -> 1.0 %; Tp 3 s with 256 components 179x ->
+// 189x, 1.1 % -> 1.4 %). A regular wave keeps 0.25 / w_max: doubling its interval moved the Cummins RAO
+// check (tests/experiments/rao_sweep_test.cpp) by 1 % in pitch at 4 rad/s, to 6.0 % off its frequency
+// domain. Doubling the sea's interval again (0.5 / w) sent Tp 1.5 s to 84 stations, 102x; the clusters
+// at 0.5 / w_max ran Tp 1 s at 16.0x against 12.8x with the same errors, but their estimate would not
+// have said so.
 struct Reuse {
   double lattice = 0, interval = 0;  // [m], [s]; 0: none (a sea without components)
 };
-Reuse ReuseFor(const hydro::LinearWaveField& sea) {
-  double k_max = 0, w_max = 0;
+// `stations`: the stations' interval, else the fallback's.
+Reuse ReuseFor(const hydro::LinearWaveField& sea, bool stations) {
+  double k_max = 0, w_max = 0, a = 0, a_w3 = 0;
   for (const auto& c : sea.components()) {
     k_max = std::max(k_max, c.k);
     w_max = std::max(w_max, c.omega);
+    a += c.amplitude;
+    a_w3 += c.amplitude * c.omega * c.omega * c.omega;
   }
-  return k_max > 0 && w_max > 0 ? Reuse{0.1 / k_max, 0.25 / w_max} : Reuse{};
+  const double w = stations && a > 0 ? std::cbrt(a_w3 / a) : w_max;
+  return k_max > 0 && w > 0 ? Reuse{0.1 / k_max, 0.25 / w} : Reuse{};
 }
 
-void ReuseExpansions(hydro::HullPressureIntegrator& pressure, const hydro::LinearWaveField& sea) {
-  const Reuse r = ReuseFor(sea);
+void ReuseExpansions(hydro::HullPressureIntegrator& pressure, const hydro::LinearWaveField& sea, bool stations) {
+  const Reuse r = ReuseFor(sea, stations);
   pressure.SetReuse(r.lattice, r.interval);
 }
 
@@ -406,7 +419,7 @@ WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea
   stations.push_back(groups);
   for (int n : stations) empty_levels.push_back({n, 0, 0});
   auto pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, empty_levels);
-  ReuseExpansions(*pressure, sea);
+  ReuseExpansions(*pressure, sea, true);
   const LevelErrors e = MeasureLevelErrors(*pressure, m, sea, tolerance, strict_tolerance);
   std::vector<std::size_t> level = CheapestLevels(e, stations);
   const bool within = !level.empty();
@@ -445,8 +458,9 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
   // half a cell's diagonal from the centre, which the estimates add to the group's and cluster's radii.
   // (The time terms, third order here, are left out: k r (w dt)^2 / 2 and (w dt)^3 / 6 are 0.8 % of k r
-  // and 0.03 % for the shortest wave.)
-  const double lattice_reach = hydro::HullPressureIntegrator::kReuseReachPerLattice * ReuseFor(sea).lattice;
+  // and 0.03 % for the shortest wave, ReuseFor.)
+  const double lattice_reach =
+      hydro::HullPressureIntegrator::kReuseReachPerLattice * ReuseFor(sea, false).lattice;
   const double group_radius = per_vertex->GroupRadius() + lattice_reach;
   const auto deep_error = [&](double depth) {
     double sum = 0;
@@ -460,7 +474,7 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   double deep = 0;
   while (deep < 100 && deep_error(deep) > tolerance) deep += 0.01;
   auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
-  ReuseExpansions(*per_cluster, sea);
+  ReuseExpansions(*per_cluster, sea, false);
   const double error = std::max(
       hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius() + lattice_reach), deep_error(deep));
   return {per_cluster, "clusters", error, {}};

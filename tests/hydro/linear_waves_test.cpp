@@ -291,14 +291,15 @@ TEST(FroudeKrylov, StationModelStaysWithinItsErrorBoundOnTheSwathHull) {
 
 TEST(FroudeKrylov, ReusedExpansionsArePureAndKeepTheModelsAccuracy) {
   // The twin hull drifting and rocking for 1 s at 500 Hz in Tp 1.5 s chop, with its expansions reused
-  // (SetReuse, with the compiler's lattice 0.1 / k_max and interval 0.25 / w_max), on 24 stations and
+  // (SetReuse, with the compiler's lattice 0.1 / k_max and intervals of 0.25 / w:
+  // the amplitude-weighted cubic mean frequency for the stations, the highest for the clusters), on 24 stations and
   // in the per-cluster mode:
   // - every wrench is bit for bit the one a fresh scratch gives, so that a result depends on the pose
   //   and the time alone (what a copied State resuming exactly needs);
   // - most steps reuse their expansions;
   // - the reuse moves the force by a small part of the model's own error against the reference
   //   evaluation at every vertex (each expansion's point is then at most 0.087 rad of the shortest
-  //   wave from where it is used, and its time 0.125 rad of the highest frequency).
+  //   wave from where it is used, and its time 0.125 rad of w).
   TriangleMesh hull;
   for (double y : {-0.4, 0.4}) {
     hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
@@ -308,16 +309,19 @@ TEST(FroudeKrylov, ReusedExpansionsArePureAndKeepTheModelsAccuracy) {
   chop.hs = 0.1;
   chop.tp = 1.5;
   const LinearWaveField sea(DrawSea(chop, 20.0, kG), 20.0, 0.0);
-  double k_max = 0, w_max = 0;
+  double k_max = 0, w_max = 0, a = 0, a_w3 = 0;
   for (const auto& c : sea.components()) {
     k_max = std::max(k_max, c.k);
     w_max = std::max(w_max, c.omega);
+    a += c.amplitude;
+    a_w3 += c.amplitude * std::pow(c.omega, 3);
   }
   const double rho_g = 1000 * kG;
   for (int mode : {24, HullPressureIntegrator::kPerCluster}) {
     const HullPressureIntegrator plain(hull, mode);
     HullPressureIntegrator reusing(hull, mode);
-    reusing.SetReuse(0.1 / k_max, 0.25 / w_max);
+    const double interval = 0.25 / (mode == HullPressureIntegrator::kPerCluster ? w_max : std::cbrt(a_w3 / a));
+    reusing.SetReuse(0.1 / k_max, interval);
     HullPressureIntegrator::Scratch scratch;
     std::size_t fresh = 0, expansions = 0;
     double moved2 = 0, error2 = 0, waves2 = 0;
@@ -352,7 +356,7 @@ TEST(FroudeKrylov, ReusedExpansionsArePureAndKeepTheModelsAccuracy) {
     // The memo is keyed on the lattice and interval too: near the world's origin the cells of a lattice
     // 1 % coarser mostly have the same indices, and the same scratch gives what a fresh one does.
     HullPressureIntegrator coarser(hull, mode);
-    coarser.SetReuse(0.101 / k_max, 0.25 / w_max);
+    coarser.SetReuse(0.101 / k_max, interval);
     const Pose near{RotationFromEuler(0.02, 0.01, 0.3), Vec3(0.01, -0.02, -0.05)};
     reusing.PressureWrench(near, rho_g, sea, 20.5, nullptr, &scratch);
     const Wrench shared = coarser.PressureWrench(near, rho_g, sea, 20.5, nullptr, &scratch);

@@ -135,15 +135,24 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
     EXPECT_GT(m->wave_estimated_error.moment, 0.0);  // measured, not assumed
     EXPECT_LE(m->wave_model_error_m, m->wave_model_tolerance_m);
   }
-  // Stations and clusters alike reuse their expansions over a lattice of 0.1 / k_max and intervals of
-  // 0.25 / w_max.
+  // Stations and clusters alike reuse their expansions over a lattice of 0.1 / k_max, and intervals of
+  // 0.25 / w: w the amplitude-weighted cubic mean frequency for the stations, whose estimate bounds the
+  // time terms, and the highest for the clusters.
   for (const auto* m : {swell.get(), chop.get(), short_chop.get()}) {
     const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m->waves.get());
     ASSERT_NE(sea, nullptr);
     EXPECT_DOUBLE_EQ(m->pressure->ReuseLattice(), 0.1 / sea->components().back().k);
-    double w_max = 0;
-    for (const auto& c : sea->components()) w_max = std::max(w_max, c.omega);
-    EXPECT_DOUBLE_EQ(m->pressure->ReuseInterval(), 0.25 / w_max);
+    double w_max = 0, a = 0, a_w3 = 0;
+    for (const auto& c : sea->components()) {
+      w_max = std::max(w_max, c.omega);
+      a += c.amplitude;
+      a_w3 += c.amplitude * std::pow(c.omega, 3);
+    }
+    const double w = m->wave_method == "stations" ? std::cbrt(a_w3 / a) : w_max;
+    EXPECT_NEAR(m->pressure->ReuseInterval(), 0.25 / w, 1e-12);
+    if (m->wave_method == "stations") {
+      EXPECT_GT(m->pressure->ReuseInterval(), 0.4 / w_max);  // JONSWAP's tail is light
+    }
   }
   EXPECT_GT(chop->wave_stations, swell->wave_stations);
   EXPECT_EQ(short_chop->wave_method, "clusters");
@@ -156,12 +165,12 @@ TEST(ModelCompiler, TheChosenWaveModelHoldsTheExactEvaluationOverARangeOfSeas) {
   // - the compiler's own measurement on 16 states (heave within Hs / 2, roll and pitch within 5 deg),
   //   relative to the waves' part of the exact force and moment. Bound: 1.5 times the 2 % the estimate
   //   is held to. Measured (force, moment), with the stations' expansions reused: Tp 1.5 s 1.7 %, 2.8 %;
-  //   Tp 2 s 0.6 %, 1.5 %; Tp 3 s 0.4 %, 2.0 %; Tp 3 s with 256 components 0.4 %, 1.3 % (estimated
-  //   0.9 %, 1.9 %; 0.8 %, 1.8 %; 0.4 %, 2.0 %; 0.4 %, 1.9 %).
+  //   Tp 2 s 0.6 %, 1.6 %; Tp 3 s 0.4 %, 1.9 %; Tp 3 s with 256 components 0.5 %, 1.6 % (estimated
+  //   0.9 %, 1.9 %; 0.9 %, 1.8 %; 0.3 %, 1.8 %; 0.4 %, 2.0 %).
   // - the pressure wrench against PressureWrenchReference at 20 other states (heave +-3 cm, roll and
   //   pitch +-5 deg, any heading, times after the ramp), RMS of the difference over RMS of the exact
   //   wrench's fluctuation (as bench/chop_bench.cpp measures the runs). Bound: issue 13's 2 %.
-  //   Measured: 0.4 %, 1.7 %; 0.4 %, 0.7 %; 0.2 %, 0.4 %; 0.2 %, 0.6 %.
+  //   Measured: 0.4 %, 1.5 %; 0.4 %, 0.7 %; 0.2 %, 0.5 %; 0.3 %, 0.7 %.
   for (const auto& [tp, components] : std::vector<std::pair<double, int>>{{1.5, 64}, {2.0, 64}, {3.0, 64}, {3.0, 256}}) {
     const auto m = SwathInChop(tp, components);
     ASSERT_EQ(m->wave_method, "stations") << tp;

@@ -34,7 +34,7 @@
 //   Over time (SetReuse): a station's expansion is a space-time one (WaveExpansionInTime) about the
 //   nearest point of a lattice fixed in the world, at the middle of the interval of time it falls in;
 //   the steps that fall on the same point and interval reuse it, so a step sums the components only at
-//   the stations that moved to a new point or entered a new interval (one in six at Tp 1.5 s, bench/
+//   the stations that moved to a new point or entered a new interval (one in ten at Tp 1.5 s, bench/
 //   chop_bench.cpp), and its result still depends on the pose and the time alone.
 //   Seas too short even for one station per group, two fallbacks (sim/ ChooseFallback): on a mesh fine
 //   for the waves, the components are summed exactly at every vertex of every cluster a crest can
