@@ -376,9 +376,8 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
 // the moment error 1.42 % (Tp 2 s 136x -> 146x, 0.7 % -> 1.0 %; Tp 3 s with 256 components 179x ->
 // 189x, 1.1 % -> 1.4 %). A regular wave keeps 0.25 / w_max: doubling its interval moved the Cummins RAO
 // check (tests/experiments/rao_sweep_test.cpp) by 1 % in pitch at 4 rad/s, to 6.0 % off its frequency
-// domain. Doubling the sea's interval again (0.5 / w) sent Tp 1.5 s to 84 stations, 102x; the clusters
-// at 0.5 / w_max ran Tp 1 s at 16.0x against 12.8x with the same errors, but their estimate would not
-// have said so.
+// domain. Intervals of 1.0 / w_max sent Tp 1.5 s to 84 stations, 102x; the clusters at 0.5 / w_max ran
+// Tp 1 s at 16.0x against 12.8x with the same errors, but their estimate would not have said so.
 struct Reuse {
   double lattice = 0, interval = 0;  // [m], [s]; 0: none (a sea without components)
 };
