@@ -394,11 +394,6 @@ Reuse ReuseFor(const hydro::LinearWaveField& sea, bool stations) {
   return k_max > 0 && w > 0 ? Reuse{0.1 / k_max, 0.25 / w} : Reuse{};
 }
 
-void ReuseExpansions(hydro::HullPressureIntegrator& pressure, const hydro::LinearWaveField& sea, bool stations) {
-  const Reuse r = ReuseFor(sea, stations);
-  pressure.SetReuse(r.lattice, r.interval);
-}
-
 // Levels of detail: 4 to 128 stations about 15 % apart, and one per group, each carrying a band of the
 // components (k ascending, in lanes of four for the SIMD sums): the cheapest choice whose estimated
 // force, moment and head errors are within tolerance (MeasureLevelErrors, CheapestLevels). The sizes
@@ -418,7 +413,8 @@ WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea
   stations.push_back(groups);
   for (int n : stations) empty_levels.push_back({n, 0, 0});
   auto pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, empty_levels);
-  ReuseExpansions(*pressure, sea, true);
+  const Reuse reuse = ReuseFor(sea, true);
+  pressure->SetReuse(reuse.lattice, reuse.interval);
   const LevelErrors e = MeasureLevelErrors(*pressure, m, sea, tolerance, strict_tolerance);
   std::vector<std::size_t> level = CheapestLevels(e, stations);
   const bool within = !level.empty();
@@ -458,8 +454,8 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   // half a cell's diagonal from the centre, which the estimates add to the group's and cluster's radii.
   // (The time terms, third order here, are left out: k r (w dt)^2 / 2 and (w dt)^3 / 6 are 0.8 % of k r
   // and 0.03 % for the shortest wave, ReuseFor.)
-  const double lattice_reach =
-      hydro::HullPressureIntegrator::kReuseReachPerLattice * ReuseFor(sea, false).lattice;
+  const Reuse reuse = ReuseFor(sea, false);
+  const double lattice_reach = hydro::HullPressureIntegrator::kReuseReachPerLattice * reuse.lattice;
   const double group_radius = per_vertex->GroupRadius() + lattice_reach;
   const auto deep_error = [&](double depth) {
     double sum = 0;
@@ -473,7 +469,7 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   double deep = 0;
   while (deep < 100 && deep_error(deep) > tolerance) deep += 0.01;
   auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
-  ReuseExpansions(*per_cluster, sea, false);
+  per_cluster->SetReuse(reuse.lattice, reuse.interval);
   const double error = std::max(
       hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius() + lattice_reach), deep_error(deep));
   return {per_cluster, "clusters", error, {}};

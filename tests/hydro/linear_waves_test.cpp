@@ -291,9 +291,9 @@ TEST(FroudeKrylov, StationModelStaysWithinItsErrorBoundOnTheSwathHull) {
 
 TEST(FroudeKrylov, ReusedExpansionsArePureAndKeepTheModelsAccuracy) {
   // The twin hull drifting and rocking for 1 s at 500 Hz in Tp 1.5 s chop, with its expansions reused
-  // (SetReuse, with the compiler's lattice 0.1 / k_max and intervals of 0.25 / w:
-  // the amplitude-weighted cubic mean frequency for the stations, the highest for the clusters), on 24 stations and
-  // in the per-cluster mode:
+  // (SetReuse, with the compiler's lattice 0.1 / k_max and intervals of 0.25 / w, w the
+  // amplitude-weighted cubic mean frequency for the stations and the highest for the clusters), on 24
+  // stations and in the per-cluster mode:
   // - every wrench is bit for bit the one a fresh scratch gives, so that a result depends on the pose
   //   and the time alone (what a copied State resuming exactly needs);
   // - most steps reuse their expansions;
