@@ -206,6 +206,11 @@ void HullPressureIntegrator::BuildGroups(const std::vector<std::size_t>& ends) {
     groups_.push_back(MakeCluster(begin, end, lo_g, hi_g, sums));
     begin = end;
   }
+  group_sums_before_.assign(1, WetSums{});
+  for (const Cluster& g : groups_) {
+    group_sums_before_.push_back(group_sums_before_.back());
+    group_sums_before_.back() += g.sums;
+  }
 }
 
 // Per triangle (normal n, area A): T_ab = n int r_a r_b dA, and U_ab = (int r_a r_b r dA) x n by the
@@ -282,17 +287,21 @@ void HullPressureIntegrator::BuildRuns() {
       if (level.begin < level.end) models.push_back(level.offset + static_cast<std::size_t>(level.group_station[g]));
     }
     const auto [it, added] = run_of.try_emplace(models, runs_.size());
-    if (added) runs_.push_back({models, {}, {}, {}});
+    if (added) runs_.push_back({models, {}, {}, {}, {}, {}});
     runs_[it->second].groups.push_back(g);
   }
   for (StationRun& run : runs_) {
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     WetSums sums;
+    run.sums_before = {sums};
+    run.second_before = {run.second};
     for (std::size_t g : run.groups) {
       lo = lo.cwiseMin(groups_[g].centre - groups_[g].half);
       hi = hi.cwiseMax(groups_[g].centre + groups_[g].half);
       sums += groups_[g].sums;
       run.second += group_second_[g];
+      run.sums_before.push_back(sums);
+      run.second_before.push_back(run.second);
     }
     run.box = MakeCluster(0, 0, lo, hi, sums);
   }
@@ -366,13 +375,21 @@ HullPressureIntegrator::WetSums& HullPressureIntegrator::WetSums::operator+=(con
   return *this;
 }
 
+HullPressureIntegrator::WetSums& HullPressureIntegrator::WetSums::operator-=(const WetSums& o) {
+  S -= o.S;
+  P -= o.P;
+  Mq -= o.Mq;
+  m -= o.m;
+  return *this;
+}
+
 bool HullPressureIntegrator::OutOfReach(const Cluster& c, const Pose& pose, double reach) {
   return (pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0;
 }
 
-int HullPressureIntegrator::Classify(const Cluster& c, const LinearField& depth) {
+int HullPressureIntegrator::Classify(const Cluster& c, const LinearField& depth, double margin) {
   const double centre_depth = depth.At(c.centre);
-  const double extent = depth.gradient.cwiseAbs().dot(c.half);  // half the box's range of depth
+  const double extent = depth.gradient.cwiseAbs().dot(c.half) + margin;  // half the box's range of depth
   if (centre_depth + extent <= 0.0) return -1;
   if (centre_depth - extent >= 0.0) return 1;
   return 0;
@@ -434,6 +451,21 @@ template <bool kHeadIsDepth>
     sum.torque_B -= arm_full.cross(tri.S) - torque_corner;
   }
 }
+
+namespace {
+// Adds the sums of the wholly wet boxes [begin, end) of a sequence: one box's own (`own(i)`), or the
+// difference of the sequence's running sums (`before[i]`, the sums of the boxes before i). Consecutive
+// wet boxes in the k-d order are common (a pontoon under the troughs): a streak costs two additions.
+template <class Sums, class Own>
+void AddStreak(Sums& to, const std::vector<Sums>& before, std::size_t begin, std::size_t end, const Own& own) {
+  if (end - begin == 1) {
+    to += own(begin);
+  } else if (end > begin) {
+    to += before[end];
+    to -= before[begin];
+  }
+}
+}  // namespace
 
 template <bool kCalm, class FieldsAt>
 void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const FieldsAt& fields_at, Wrench& sum,
@@ -508,7 +540,23 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
   const LinearField z{pose.R_NB.row(2).transpose(), pose.p_NB_N.z()};
   const auto fields_at = [&z](const Vec3&) { return std::pair{z, z}; };
   WetSums calm_wet;
-  for (const Cluster& g : groups_) IntegrateGroup<true>(g, fields_at, sum, calm_wet, stats);
+  std::size_t streak = 0;  // groups [streak, g) are wholly wet
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const int state = Classify(groups_[g], z);
+    if (state > 0) {
+      ++stats.wet_groups;
+      continue;
+    }
+    AddStreak(calm_wet, group_sums_before_, streak, g, [&](std::size_t i) -> const WetSums& { return groups_[i].sums; });
+    streak = g + 1;
+    if (state < 0) {
+      ++stats.dry_groups;
+      continue;
+    }
+    IntegrateGroup<true>(groups_[g], fields_at, sum, calm_wet, stats);  // cut: its clusters one by one
+  }
+  AddStreak(calm_wet, group_sums_before_, streak, groups_.size(),
+            [&](std::size_t i) -> const WetSums& { return groups_[i].sums; });
   AddWet(calm_wet, z, sum);
 }
 
@@ -676,21 +724,27 @@ HullPressureIntegrator::SecondSums& HullPressureIntegrator::SecondSums::operator
   return *this;
 }
 
-int HullPressureIntegrator::Classify(const Cluster& b, const QuadraticField& depth, const std::array<double, 6>& curvature) {
-  // Over the box, f(o + e) = f(o) + grad f(o) . e + (the quadratic part in e), |e_i| <= half_i.
+HullPressureIntegrator::SecondSums& HullPressureIntegrator::SecondSums::operator-=(const SecondSums& o) {
+  for (std::size_t p = 0; p < 6; ++p) {
+    T[p] -= o.T[p];
+    U[p] -= o.U[p];
+  }
+  return *this;
+}
+
+HullPressureIntegrator::LinearBound HullPressureIntegrator::BoundOver(const Cluster& b, const QuadraticField& depth,
+                                                                      const std::array<double, 6>& curvature) {
+  // f(o + e) = f(o) + grad f(o) . e + (the quadratic part in e): the first two terms are the linear
+  // field, the third is at most the margin over the box (|e_i| <= half_i).
   const auto& c = depth.c;
   const Vec3& o = b.centre;
   const Vec3& e = b.half;
   const Vec3 gradient(c[1] + 2 * c[4] * o.x() + c[7] * o.y() + c[8] * o.z(),
                       c[2] + 2 * c[5] * o.y() + c[7] * o.x() + c[9] * o.z(),
                       c[3] + 2 * c[6] * o.z() + c[8] * o.x() + c[9] * o.y());
-  const double extent = gradient.cwiseAbs().dot(e) + curvature[0] * e.x() * e.x() + curvature[1] * e.y() * e.y() +
-                        curvature[2] * e.z() * e.z() + curvature[3] * e.x() * e.y() + curvature[4] * e.x() * e.z() +
-                        curvature[5] * e.y() * e.z();
-  const double centre_depth = depth.At(o);
-  if (centre_depth + extent <= 0.0) return -1;
-  if (centre_depth - extent >= 0.0) return 1;
-  return 0;
+  const double margin = curvature[0] * e.x() * e.x() + curvature[1] * e.y() * e.y() + curvature[2] * e.z() * e.z() +
+                        curvature[3] * e.x() * e.y() + curvature[4] * e.x() * e.z() + curvature[5] * e.y() * e.z();
+  return {{gradient, depth.At(o) - gradient.dot(o)}, margin};
 }
 
 void HullPressureIntegrator::AddWet(const WetSums& w, const SecondSums& second, const QuadraticField& head, Wrench& sum) {
@@ -722,30 +776,41 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
   }
   std::array<double, 6> curvature;
   for (std::size_t i = 0; i < 6; ++i) curvature[i] = std::abs(depth.c[i + 4]);
-  if (const int run_state = Classify(run.box, depth, curvature); run_state != 0) {
+  // The run's box against the quadratic itself (its bound over the box is the quadratic's own), then its
+  // groups against that bound.
+  const LinearBound run_bound = BoundOver(run.box, depth, curvature);
+  if (const int run_state = Classify(run.box, run_bound.depth, run_bound.margin); run_state != 0) {
     (run_state < 0 ? stats.dry_groups : stats.wet_groups) += run.groups.size();
     if (run_state > 0) AddWet(run.box.sums, run.second, head, sum);
     return;
   }
   WetSums wet;
   SecondSums wet_second;
-  for (std::size_t gi : run.groups) {
+  std::size_t streak = 0;  // the run's groups [streak, j) are wholly wet
+  const auto add_streak = [&](std::size_t j) {
+    AddStreak(wet, run.sums_before, streak, j, [&](std::size_t i) -> const WetSums& { return groups_[run.groups[i]].sums; });
+    AddStreak(wet_second, run.second_before, streak, j,
+              [&](std::size_t i) -> const SecondSums& { return group_second_[run.groups[i]]; });
+  };
+  for (std::size_t j = 0; j < run.groups.size(); ++j) {
+    const std::size_t gi = run.groups[j];
     const Cluster& g = groups_[gi];
     // The cheap cull (the box cannot reach the highest crest) before the quadratic's bound.
-    const int group_state = OutOfReach(g, pose, reach) ? -1 : Classify(g, depth, curvature);
+    const int group_state = OutOfReach(g, pose, reach) ? -1 : Classify(g, run_bound.depth, run_bound.margin);
+    if (group_state > 0) {
+      ++stats.wet_groups;
+      continue;
+    }
+    add_streak(j);
+    streak = j + 1;
     if (group_state < 0) {
       ++stats.dry_groups;
       continue;
     }
-    if (group_state > 0) {
-      ++stats.wet_groups;
-      wet += g.sums;
-      wet_second += group_second_[gi];
-      continue;
-    }
+    const LinearBound group_bound = BoundOver(g, depth, curvature);
     for (std::size_t ci = g.begin; ci < g.end; ++ci) {
       const Cluster& c = clusters_[ci];
-      const int state = Classify(c, depth, curvature);
+      const int state = Classify(c, group_bound.depth, group_bound.margin);
       if (state < 0) {
         ++stats.dry_clusters;
         continue;
@@ -772,6 +837,7 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
       stats.clipped_triangles += c.end - c.begin;
     }
   }
+  add_streak(run.groups.size());
   AddWet(wet, wet_second, head, sum);  // nothing wet: zero sums add nothing
 }
 

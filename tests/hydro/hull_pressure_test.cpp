@@ -1,5 +1,5 @@
 // Pressure integration over clipped hulls: Archimedes, the centre of buoyancy of a heeled box, and
-// the cluster shortcut against clipping every triangle.
+// the cluster shortcut against clipping every triangle, in calm water and under a curved surface.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -148,6 +148,64 @@ TEST(HullPressure, StationsIntegrateAQuadraticHeadCutByTheSurfaceAsTheReferenceD
   EXPECT_GT(stats.clipped_triangles, 0u);
   EXPECT_LT((w.force_B - ref.force_B).norm(), 0.01 * ref.force_B.norm());
   EXPECT_LT((w.torque_B - ref.torque_B).norm(), 0.01 * ref.torque_B.norm());
+}
+
+// A curved surface, zeta(x, y) = zeta0 + s . (x, y) + (x, y)^T E (x, y) / 2, over a dynamic head linear
+// in NED: one station's expansion holds it exactly, so every path of the stations mode is exact (the
+// closed forms over wholly wet boxes, the clipped triangles' depth and head linear between corners as
+// the reference's are). Stations and reference then agree to round-off, whatever the pose: that pins
+// the classification against the depth's linear bound (a box called wet with a corner dry, or a box
+// skipped as dry with a corner wet, is off by its facets' wrench) and the streaks of wet groups summed
+// as differences of running sums.
+class CurvedSurfaceField final : public WaveField {
+ public:
+  double Elevation(double x, double y, double) const override {
+    const Eigen::Vector2d r(x, y);
+    return kZeta0 + kSlope.dot(r) + 0.5 * r.dot(Curvature() * r);
+  }
+  double DynamicHead(const Vec3& p, double) const override { return kHead0 + kHeadGradient.dot(p); }
+  Vec3 Velocity(const Vec3&, double) const override { return Vec3::Zero(); }
+  WaveExpansion Expand(const Vec3& p, double t) const override {
+    WaveExpansion e;
+    e.origin = p;
+    e.elevation = Elevation(p.x(), p.y(), t);
+    e.elevation_gradient = kSlope + Curvature() * p.head<2>();
+    e.elevation_hessian = Curvature();
+    e.head = DynamicHead(p, t);
+    e.head_gradient = kHeadGradient;
+    return e;
+  }
+  double MaxElevation() const override { return 0.5; }  // over the poses below, |zeta| < 0.2
+
+ private:
+  static Eigen::Matrix2d Curvature() { return (Eigen::Matrix2d() << 0.5, 0.2, 0.2, -0.3).finished(); }
+  static constexpr double kZeta0 = 0.02, kHead0 = 0.01;
+  inline static const Eigen::Vector2d kSlope{0.05, -0.08};
+  inline static const Vec3 kHeadGradient{0.02, -0.03, 0.01};
+};
+
+TEST(HullPressure, StationsEqualClippingEveryTriangleUnderACurvedSurface) {
+  const HullPressureIntegrator hull(TwinHull(), 4);
+  const CurvedSurfaceField field;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> z(-0.15, 0.15), angle(-0.4, 0.4), yaw(-3, 3);
+  PressureStats seen;
+  for (int i = 0; i < 200; ++i) {
+    const Pose pose = MakePose(z(rng), angle(rng), angle(rng), yaw(rng));
+    PressureStats stats;
+    const Wrench w = hull.PressureWrench(pose, kRhoG, field, 0.0, &stats);
+    const Wrench ref = hull.PressureWrenchReference(pose, kRhoG, field, 0.0);
+    const double scale = 1.0 + ref.force_B.norm();
+    EXPECT_NEAR((w.force_B - ref.force_B).norm(), 0.0, 1e-9 * scale) << i;
+    EXPECT_NEAR((w.torque_B - ref.torque_B).norm(), 0.0, 1e-9 * scale) << i;
+    seen.wet_groups += stats.wet_groups;
+    seen.clipped_triangles += stats.clipped_triangles;
+    seen.dry_clusters += stats.dry_clusters;
+  }
+  // Every kind of decision was taken along the way.
+  EXPECT_GT(seen.wet_groups, 0u);
+  EXPECT_GT(seen.clipped_triangles, 0u);
+  EXPECT_GT(seen.dry_clusters, 0u);
 }
 
 // A field without time rates (this one's) cannot have its expansions reused: with reuse asked for, the

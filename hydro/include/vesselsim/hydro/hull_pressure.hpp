@@ -26,7 +26,10 @@
 //   d = z + zeta and head h = z + q. A wholly wet group or cluster integrates the quadratic head in
 //   closed form from its third moments (T = int r_a r_b n dA, U = int r_a r_b (r x n) dA, see
 //   SecondSums); only the triangles of the clusters the waterline cuts are clipped, with d and h at
-//   their corners. The error is the expansions' third-order remainder, a (k R)^3 / 6 per component at
+//   their corners. The groups of a run and the clusters of a group are told wet, dry or cut by one
+//   linear bound (LinearBound: the quadratic linearised about the enclosing box's centre, its quadratic
+//   part over that box the margin), and a streak of wholly wet groups, consecutive in the k-d order,
+//   adds its sums as one difference of running sums (calm water too). The error is the expansions' third-order remainder, a (k R)^3 / 6 per component at
 //   distance R from its station (LevelError), which is what makes irregular seas affordable: S stations
 //   instead of every wet vertex, and short waves only on the levels fine enough for them. Which levels
 //   carry which band is the compiler's choice (sim/ ChooseStations): the cheapest within tolerance of
@@ -209,6 +212,7 @@ class HullPressureIntegrator {
     Mat3 Mq = Mat3::Zero();   // sum [n]x Q [m^4]
     Vec3 m = Vec3::Zero();    // sum c x S [m^3]
     WetSums& operator+=(const WetSums& o);
+    WetSums& operator-=(const WetSums& o);
   };
   // A run of neighbouring triangles (level 0) or of neighbouring clusters (level 1), with its
   // axis-aligned bounding box in body axes.
@@ -227,6 +231,7 @@ class HullPressureIntegrator {
       U.fill(Vec3::Zero());
     }
     SecondSums& operator+=(const SecondSums& o);
+    SecondSums& operator-=(const SecondSums& o);
   };
   // One level of detail: its stations, what each serves, its band of components.
   struct DetailLevel {
@@ -264,8 +269,8 @@ class HullPressureIntegrator {
                           Wrench& sum);
   // True when the box lies wholly above the highest crest, `reach` above the mean level.
   static bool OutOfReach(const Cluster& c, const Pose& pose, double reach);
-  // -1 wholly dry, +1 wholly wet, 0 cut, for a box against the depth field.
-  static int Classify(const Cluster& c, const LinearField& depth);
+  // -1 wholly dry, +1 wholly wet, 0 cut, for a box against the depth field give or take `margin` [m].
+  static int Classify(const Cluster& c, const LinearField& depth, double margin = 0);
   // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
   static void AddWet(const WetSums& sums, const LinearField& head, Wrench& sum);
   // Integrates one group; fields_at(centre_B) gives the linear depth and head about a point.
@@ -273,10 +278,17 @@ class HullPressureIntegrator {
   template <bool kCalm, class FieldsAt>
   void IntegrateGroup(const Cluster& g, const FieldsAt& fields_at, Wrench& sum, WetSums& calm_wet,
                       PressureStats& stats) const;
-  // The same for a quadratic head, and the classification of a box against a quadratic depth.
+  // The same for a quadratic head.
   static void AddWet(const WetSums& sums, const SecondSums& second, const QuadraticField& head, Wrench& sum);
-  // `curvature`: |c4| ... |c9| of the depth, shared by a group's boxes.
-  static int Classify(const Cluster& c, const QuadraticField& depth, const std::array<double, 6>& curvature);
+  // A quadratic depth over box `b` and the boxes inside it: its linearisation about b's centre, give or
+  // take `margin`, the most its quadratic part can add over b (`curvature`: |c4| ... |c9| of the depth).
+  // One linear classification each then decides b (exactly as the quadratic's own bound would) and the
+  // boxes inside it.
+  struct LinearBound {
+    LinearField depth;
+    double margin = 0;
+  };
+  static LinearBound BoundOver(const Cluster& b, const QuadraticField& depth, const std::array<double, 6>& curvature);
   // PressureWrench's stages, each adding 3 F and 12 M to `sum`: calm water (one exact field), and waves
   // (the field expanded at the stations, or about every cluster in per-cluster mode).
   void IntegrateCalm(const Pose& pose, Wrench& sum, PressureStats& stats) const;
@@ -305,6 +317,9 @@ class HullPressureIntegrator {
   std::vector<std::array<std::size_t, 3>> corners_;
   std::vector<Cluster> clusters_;  // level 0
   std::vector<Cluster> groups_;    // level 1
+  // The sums of the groups before each (GroupCount() + 1): calm water sums a streak of wholly wet groups
+  // as one difference.
+  std::vector<WetSums> group_sums_before_;
   std::vector<SecondSums> cluster_second_, group_second_;  // beside clusters_ and groups_
   // Per cluster, its distinct corners (from cluster_corner_begin_[c] in cluster_corners_) and each of
   // its triangles' corners as indices among them: a cut cluster evaluates its quadratics once a corner.
@@ -321,6 +336,10 @@ class HullPressureIntegrator {
     std::vector<std::size_t> groups;
     Cluster box;          // the groups' bounding box and their closed-form sums
     SecondSums second;
+    // The sums of the groups before each (groups.size() + 1 of them): a streak of wholly wet groups
+    // [i, j) adds the difference of entries j and i.
+    std::vector<WetSums> sums_before;
+    std::vector<SecondSums> second_before;
   };
   std::vector<StationRun> runs_;
   void BuildRuns();
