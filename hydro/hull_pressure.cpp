@@ -703,19 +703,6 @@ HullPressureIntegrator::QuadraticField HullPressureIntegrator::QuadraticField::F
   return *this;
 }
 
-namespace {
-// The monomials of QuadraticField at r: x, y, z, x^2, y^2, z^2, xy, xz, yz.
-std::array<double, 9> Monomials(const Vec3& r) {
-  const double x = r.x(), y = r.y(), z = r.z();
-  return {x, y, z, x * x, y * y, z * z, x * y, x * z, y * z};
-}
-double Evaluate(const std::array<double, 10>& c, const std::array<double, 9>& m) {
-  double f = c[0];
-  for (std::size_t i = 0; i < 9; ++i) f += c[i + 1] * m[i];
-  return f;
-}
-}  // namespace
-
 HullPressureIntegrator::SecondSums& HullPressureIntegrator::SecondSums::operator+=(const SecondSums& o) {
   for (std::size_t p = 0; p < 6; ++p) {
     T[p] += o.T[p];
@@ -825,9 +812,8 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
       std::array<double, 3 * kTrianglesPerCluster> d_at, h_at;
       const std::size_t first = cluster_corner_begin_[ci], count = cluster_corner_begin_[ci + 1] - first;
       for (std::size_t k = 0; k < count; ++k) {
-        const std::array<double, 9> m = Monomials(cluster_corners_[first + k]);
-        d_at[k] = Evaluate(depth.c, m);
-        h_at[k] = Evaluate(head.c, m);
+        d_at[k] = depth.At(cluster_corners_[first + k]);
+        h_at[k] = head.At(cluster_corners_[first + k]);
       }
       for (std::size_t i = c.begin; i < c.end; ++i) {
         const auto& corner = triangle_corner_[i];

@@ -110,10 +110,12 @@ class HullPressureIntegrator {
     // From value, gradient and Hessian at the origin.
     static QuadraticField From(double value, const Vec3& gradient, const Mat3& hessian);
     QuadraticField& operator+=(const QuadraticField& o);
+    // Factored by x, y, z: nine products and short chains of sums (a cut cluster's corners take most of
+    // the stations mode's evaluations, bench/chop_bench.cpp).
     double At(const Vec3& r) const {
       const double x = r.x(), y = r.y(), z = r.z();
-      return c[0] + c[1] * x + c[2] * y + c[3] * z + c[4] * x * x + c[5] * y * y + c[6] * z * z + c[7] * x * y +
-             c[8] * x * z + c[9] * y * z;
+      const double ax = c[1] + c[4] * x + (c[7] * y + c[8] * z), ay = c[2] + c[5] * y + c[9] * z, az = c[3] + c[6] * z;
+      return (c[0] + x * ax) + (y * ay + z * az);
     }
   };
   // One station's expansion of its level's components as body-frame quadratics: elevation zeta and
