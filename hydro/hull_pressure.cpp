@@ -645,6 +645,21 @@ WaveExpansion HullPressureIntegrator::ExpandStation(const DetailLevel& level, st
   return waves.ExpandBand(at, t, ComponentBand{level.begin, level.end, at.z() - level.radius[s]});
 }
 
+namespace {
+// f(r) = value + g . (A r) + (A r)^T H (A r) / 2 as a quadratic in body coordinates r, A the map from
+// body axes to the expansion's (R, or its horizontal rows): the Hessian A^T H A from its six distinct
+// entries, H being symmetric (a station's conversion is most of its cost once its sum is reused).
+template <int N>
+HullPressureIntegrator::QuadraticField Rotated(double value, const Eigen::Matrix<double, N, 1>& g,
+                                               const Eigen::Matrix<double, N, N>& H, const Eigen::Matrix<double, N, 3>& A) {
+  const Eigen::Matrix<double, N, 3> HA = H * A;
+  const Vec3 gradient = A.transpose() * g;
+  const auto entry = [&](int i, int j) { return A.col(i).dot(HA.col(j)); };
+  return {{value, gradient.x(), gradient.y(), gradient.z(), 0.5 * entry(0, 0), 0.5 * entry(1, 1), 0.5 * entry(2, 2),
+           entry(0, 1), entry(0, 2), entry(1, 2)}};
+}
+}  // namespace
+
 void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach,
                                               Scratch& scratch, PressureStats& stats) const {
   std::vector<StationModel>& models = scratch.models;
@@ -668,13 +683,10 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
       // f(r) = f(o) + grad f . (R r + delta) + (R r + delta)^T H (R r + delta) / 2, delta = p - o.
       const Vec3 delta = pose.p_NB_N - e.origin;
       const Eigen::Vector2d dh = delta.head<2>();
-      model.elevation = QuadraticField::From(
-          e.elevation + e.elevation_gradient.dot(dh) + 0.5 * dh.dot(e.elevation_hessian * dh),
-          horizontal.transpose() * (e.elevation_gradient + e.elevation_hessian * dh),
-          horizontal.transpose() * e.elevation_hessian * horizontal);
-      model.head = QuadraticField::From(e.head + e.head_gradient.dot(delta) + 0.5 * delta.dot(e.head_hessian * delta),
-                                        R.transpose() * (e.head_gradient + e.head_hessian * delta),
-                                        R.transpose() * e.head_hessian * R);
+      model.elevation = Rotated<2>(e.elevation + e.elevation_gradient.dot(dh) + 0.5 * dh.dot(e.elevation_hessian * dh),
+                                   e.elevation_gradient + e.elevation_hessian * dh, e.elevation_hessian, horizontal);
+      model.head = Rotated<3>(e.head + e.head_gradient.dot(delta) + 0.5 * delta.dot(e.head_hessian * delta),
+                              e.head_gradient + e.head_hessian * delta, e.head_hessian, R);
       // A wet station: the water moves the hull there. With reuse the velocity is its expansion's point's,
       // up to 0.087 rad of the shortest wave away (the velocity's gradient is not summed).
       if (at.z() + e.ElevationAt(at) > 0) {
