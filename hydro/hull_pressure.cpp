@@ -592,12 +592,22 @@ void HullPressureIntegrator::SetReuse(double lattice, double interval) {
                   "reuse takes a lattice and an interval, both positive, or neither");
   reuse_lattice_ = lattice;
   reuse_interval_ = interval;
+  reuse_per_lattice_ = lattice > 0 ? 1.0 / lattice : 0.0;
+  reuse_per_interval_ = interval > 0 ? 1.0 / interval : 0.0;
 }
 
 HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at, double t) const {
   ReuseCell c;
-  c.index = {std::llround(at.x() / reuse_lattice_), std::llround(at.y() / reuse_lattice_),
-             std::llround(at.z() / reuse_lattice_), std::llround(t / reuse_interval_)};
+  // Nearest by floor(x + 0.5) in two instructions, not libm's llround call, and by products, not
+  // divisions (four a station and a cluster every step); |x| < 2^63 for any lattice and interval the
+  // compiler sets.
+  const auto nearest = [](double x) {
+    const double y = x + 0.5;
+    const auto i = static_cast<std::int64_t>(y);
+    return i - static_cast<std::int64_t>(y < static_cast<double>(i));
+  };
+  c.index = {nearest(at.x() * reuse_per_lattice_), nearest(at.y() * reuse_per_lattice_),
+             nearest(at.z() * reuse_per_lattice_), nearest(t * reuse_per_interval_)};
   c.point = reuse_lattice_ * Vec3(static_cast<double>(c.index[0]), static_cast<double>(c.index[1]),
                                   static_cast<double>(c.index[2]));
   c.t0 = reuse_interval_ * static_cast<double>(c.index[3]);
@@ -608,8 +618,11 @@ template <class ExpandInTime>
 bool HullPressureIntegrator::Recall(Scratch::Reused& reused, const WaveField& waves, const ReuseCell& cell,
                                     const ComponentBand& band, bool first_order, PressureStats& stats,
                                     const ExpandInTime& expand) const {
-  if (reused.field == waves.Id() && reused.first_order == first_order && reused.cell == cell.index &&
-      reused.lattice == reuse_lattice_ && reused.interval == reuse_interval_ && reused.begin == band.begin &&
+  // The cell first, element by element (std::array's == calls memcmp): it is what changes.
+  const auto& i = cell.index;
+  const auto& j = reused.cell;
+  if (i[0] == j[0] && i[1] == j[1] && i[2] == j[2] && i[3] == j[3] && reused.field == waves.Id() &&
+      reused.first_order == first_order && reused.lattice == reuse_lattice_ && reused.interval == reuse_interval_ && reused.begin == band.begin &&
       reused.end == band.end && reused.depth == band.depth) {
     return true;
   }

@@ -350,6 +350,7 @@ class HullPressureIntegrator {
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
   double deep_group_depth_ = 1e300;
   double reuse_lattice_ = 0, reuse_interval_ = 0;
+  double reuse_per_lattice_ = 0, reuse_per_interval_ = 0;  // their inverses, for CellOf
   // Reuse: the lattice point nearest a NED point and the middle of the interval of a time.
   struct ReuseCell {
     std::array<std::int64_t, 4> index;
