@@ -716,12 +716,6 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
   }
 }
 
-HullPressureIntegrator::QuadraticField HullPressureIntegrator::QuadraticField::From(double value, const Vec3& gradient,
-                                                                                   const Mat3& hessian) {
-  return {{value, gradient.x(), gradient.y(), gradient.z(), 0.5 * hessian(0, 0), 0.5 * hessian(1, 1),
-           0.5 * hessian(2, 2), hessian(0, 1), hessian(0, 2), hessian(1, 2)}};
-}
-
 [[gnu::always_inline]] inline HullPressureIntegrator::QuadraticField& HullPressureIntegrator::QuadraticField::operator+=(
     const QuadraticField& o) {
   for (std::size_t i = 0; i < c.size(); ++i) c[i] += o.c[i];
@@ -780,7 +774,8 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
     stats.dry_groups += run.groups.size();
     return;
   }
-  QuadraticField depth = QuadraticField::From(pose.p_NB_N.z(), pose.R_NB.row(2).transpose(), Mat3::Zero());
+  const Mat3& R = pose.R_NB;
+  QuadraticField depth{{pose.p_NB_N.z(), R(2, 0), R(2, 1), R(2, 2)}};  // z, linear
   QuadraticField head = depth;
   for (std::size_t m : run.models) {
     depth += models[m].elevation;

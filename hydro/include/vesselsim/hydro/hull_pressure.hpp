@@ -107,8 +107,6 @@ class HullPressureIntegrator {
   // coordinates about the origin: monomials that the depth and the head share at every corner.
   struct QuadraticField {
     std::array<double, 10> c{};
-    // From value, gradient and Hessian at the origin.
-    static QuadraticField From(double value, const Vec3& gradient, const Mat3& hessian);
     QuadraticField& operator+=(const QuadraticField& o);
     // Factored by x, y, z: nine products and short chains of sums (a cut cluster's corners take most of
     // the stations mode's evaluations, bench/chop_bench.cpp).
