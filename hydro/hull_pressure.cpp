@@ -547,7 +547,8 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
       ++stats.wet_groups;
       continue;
     }
-    AddStreak(calm_wet, group_sums_before_, streak, g, [&](std::size_t i) -> const WetSums& { return groups_[i].sums; });
+    AddStreak(calm_wet, group_sums_before_, streak, g,
+              [&](std::size_t i) -> const WetSums& { return groups_[i].sums; });
     streak = g + 1;
     if (state < 0) {
       ++stats.dry_groups;
@@ -622,8 +623,8 @@ bool HullPressureIntegrator::Recall(Scratch::Reused& reused, const WaveField& wa
   const auto& i = cell.index;
   const auto& j = reused.cell;
   if (i[0] == j[0] && i[1] == j[1] && i[2] == j[2] && i[3] == j[3] && reused.field == waves.Id() &&
-      reused.first_order == first_order && reused.lattice == reuse_lattice_ && reused.interval == reuse_interval_ && reused.begin == band.begin &&
-      reused.end == band.end && reused.depth == band.depth) {
+      reused.first_order == first_order && reused.lattice == reuse_lattice_ && reused.interval == reuse_interval_ &&
+      reused.begin == band.begin && reused.end == band.end && reused.depth == band.depth) {
     return true;
   }
   const bool rates = expand(&reused.expansion);
@@ -664,7 +665,8 @@ namespace {
 // entries, H being symmetric (a station's conversion is most of its cost once its sum is reused).
 template <int N>
 HullPressureIntegrator::QuadraticField Rotated(double value, const Eigen::Matrix<double, N, 1>& g,
-                                               const Eigen::Matrix<double, N, N>& H, const Eigen::Matrix<double, N, 3>& A) {
+                                               const Eigen::Matrix<double, N, N>& H,
+                                               const Eigen::Matrix<double, N, 3>& A) {
   const Eigen::Matrix<double, N, 3> HA = H * A;
   const Vec3 gradient = A.transpose() * g;
   const auto entry = [&](int i, int j) { return A.col(i).dot(HA.col(j)); };
@@ -795,7 +797,8 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
   SecondSums wet_second;
   std::size_t streak = 0;  // the run's groups [streak, j) are wholly wet
   const auto add_streak = [&](std::size_t j) {
-    AddStreak(wet, run.sums_before, streak, j, [&](std::size_t i) -> const WetSums& { return groups_[run.groups[i]].sums; });
+    AddStreak(wet, run.sums_before, streak, j,
+              [&](std::size_t i) -> const WetSums& { return groups_[run.groups[i]].sums; });
     AddStreak(wet_second, run.second_before, streak, j,
               [&](std::size_t i) -> const SecondSums& { return group_second_[run.groups[i]]; });
   };

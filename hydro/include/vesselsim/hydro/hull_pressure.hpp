@@ -29,8 +29,9 @@
 //   their corners. The groups of a run and the clusters of a group are told wet, dry or cut by one
 //   linear bound (LinearBound: the quadratic linearised about the enclosing box's centre, its quadratic
 //   part over that box the margin), and a streak of wholly wet groups, consecutive in the k-d order,
-//   adds its sums as one difference of running sums (calm water too). The error is the expansions' third-order remainder, a (k R)^3 / 6 per component at
-//   distance R from its station (LevelError), which is what makes irregular seas affordable: S stations
+//   adds its sums as one difference of running sums (calm water too). The error is the expansions'
+//   third-order remainder, a (k R)^3 / 6 per component at distance R from its station (LevelError),
+//   which is what makes irregular seas affordable: S stations
 //   instead of every wet vertex, and short waves only on the levels fine enough for them. Which levels
 //   carry which band is the compiler's choice (sim/ ChooseStations): the cheapest within tolerance of
 //   the force and moment errors it measures level by level, and of LevelError.
