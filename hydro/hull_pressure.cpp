@@ -540,6 +540,7 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
   const LinearField z{pose.R_NB.row(2).transpose(), pose.p_NB_N.z()};
   const auto fields_at = [&z](const Vec3&) { return std::pair{z, z}; };
   WetSums calm_wet;
+  const auto own = [&](std::size_t i) -> const WetSums& { return groups_[i].sums; };
   std::size_t streak = 0;  // groups [streak, g) are wholly wet
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     const int state = Classify(groups_[g], z);
@@ -547,8 +548,7 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
       ++stats.wet_groups;
       continue;
     }
-    AddStreak(calm_wet, group_sums_before_, streak, g,
-              [&](std::size_t i) -> const WetSums& { return groups_[i].sums; });
+    AddStreak(calm_wet, group_sums_before_, streak, g, own);
     streak = g + 1;
     if (state < 0) {
       ++stats.dry_groups;
@@ -556,8 +556,7 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
     }
     IntegrateGroup<true>(groups_[g], fields_at, sum, calm_wet, stats);  // cut: its clusters one by one
   }
-  AddStreak(calm_wet, group_sums_before_, streak, groups_.size(),
-            [&](std::size_t i) -> const WetSums& { return groups_[i].sums; });
+  AddStreak(calm_wet, group_sums_before_, streak, groups_.size(), own);
   AddWet(calm_wet, z, sum);
 }
 

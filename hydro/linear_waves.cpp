@@ -148,6 +148,15 @@ double LinearWaveField::SignificantHeight() const {
   return 4 * std::sqrt(m0);
 }
 
+double LinearWaveField::MeanCubicFrequency() const {
+  double a = 0, a_w3 = 0;
+  for (const auto& c : components_) {
+    a += c.amplitude;
+    a_w3 += c.amplitude * c.omega * c.omega * c.omega;
+  }
+  return a > 0 ? std::cbrt(a_w3 / a) : 0.0;
+}
+
 double LinearWaveField::Elevation(double x, double y, double t) const {
   double zeta = 0;
   for (std::size_t i = 0; i < components_.size(); ++i) {

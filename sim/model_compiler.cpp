@@ -383,14 +383,12 @@ struct Reuse {
 };
 // `stations`: the stations' interval, else the fallback's.
 Reuse ReuseFor(const hydro::LinearWaveField& sea, bool stations) {
-  double k_max = 0, w_max = 0, a = 0, a_w3 = 0;
+  double k_max = 0, w_max = 0;
   for (const auto& c : sea.components()) {
     k_max = std::max(k_max, c.k);
     w_max = std::max(w_max, c.omega);
-    a += c.amplitude;
-    a_w3 += c.amplitude * c.omega * c.omega * c.omega;
   }
-  const double w = stations && a > 0 ? std::cbrt(a_w3 / a) : w_max;
+  const double w = stations ? sea.MeanCubicFrequency() : w_max;
   return k_max > 0 && w > 0 ? Reuse{0.1 / k_max, 0.25 / w} : Reuse{};
 }
 

@@ -60,6 +60,16 @@ SeaSpec BenchmarkSea(std::uint64_t seed) {
   return s;
 }
 
+// (sum a w^3 / sum a)^(1/3): a regular wave's own frequency; for a = (1, 2) m at w = (1, 2) rad/s,
+// (1 + 16) / 3 under the cube root; none without components.
+TEST(LinearWaves, MeanCubicFrequencyWeighsTheComponentsByAmplitude) {
+  const LinearWaveField regular({{0.05, 3.0, 3.0 * 3.0 / kG, 0.0, 0.0}}, 0.0, 0.0);
+  EXPECT_NEAR(regular.MeanCubicFrequency(), 3.0, 1e-12);
+  const LinearWaveField two({{1.0, 1.0, 1.0 / kG, 0.0, 0.0}, {2.0, 2.0, 4.0 / kG, 0.0, 0.0}}, 0.0, 0.0);
+  EXPECT_NEAR(two.MeanCubicFrequency(), std::cbrt(17.0 / 3.0), 1e-12);
+  EXPECT_EQ(LinearWaveField({}, 0.0, 0.0).MeanCubicFrequency(), 0.0);
+}
+
 TEST(LinearWaves, DrawnSeaGivesBackItsSignificantHeightAndPeakPeriod) {
   const LinearWaveField sea(DrawSea(BenchmarkSea(11), INFINITY, kG), INFINITY, 0.0);
   // The record at one point over an hour, sampled at 8 Hz: Hs = 4 std(zeta), Tp from the peak of the
@@ -309,18 +319,16 @@ TEST(FroudeKrylov, ReusedExpansionsArePureAndKeepTheModelsAccuracy) {
   chop.hs = 0.1;
   chop.tp = 1.5;
   const LinearWaveField sea(DrawSea(chop, 20.0, kG), 20.0, 0.0);
-  double k_max = 0, w_max = 0, a = 0, a_w3 = 0;
+  double k_max = 0, w_max = 0;
   for (const auto& c : sea.components()) {
     k_max = std::max(k_max, c.k);
     w_max = std::max(w_max, c.omega);
-    a += c.amplitude;
-    a_w3 += c.amplitude * std::pow(c.omega, 3);
   }
   const double rho_g = 1000 * kG;
   for (int mode : {24, HullPressureIntegrator::kPerCluster}) {
     const HullPressureIntegrator plain(hull, mode);
     HullPressureIntegrator reusing(hull, mode);
-    const double interval = 0.25 / (mode == HullPressureIntegrator::kPerCluster ? w_max : std::cbrt(a_w3 / a));
+    const double interval = 0.25 / (mode == HullPressureIntegrator::kPerCluster ? w_max : sea.MeanCubicFrequency());
     reusing.SetReuse(0.1 / k_max, interval);
     HullPressureIntegrator::Scratch scratch;
     std::size_t fresh = 0, expansions = 0;

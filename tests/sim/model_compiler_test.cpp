@@ -142,13 +142,9 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
     const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m->waves.get());
     ASSERT_NE(sea, nullptr);
     EXPECT_DOUBLE_EQ(m->pressure->ReuseLattice(), 0.1 / sea->components().back().k);
-    double w_max = 0, a = 0, a_w3 = 0;
-    for (const auto& c : sea->components()) {
-      w_max = std::max(w_max, c.omega);
-      a += c.amplitude;
-      a_w3 += c.amplitude * std::pow(c.omega, 3);
-    }
-    const double w = m->wave_method == "stations" ? std::cbrt(a_w3 / a) : w_max;
+    double w_max = 0;
+    for (const auto& c : sea->components()) w_max = std::max(w_max, c.omega);
+    const double w = m->wave_method == "stations" ? sea->MeanCubicFrequency() : w_max;
     EXPECT_NEAR(m->pressure->ReuseInterval(), 0.25 / w, 1e-12);
     if (m->wave_method == "stations") {
       EXPECT_GT(m->pressure->ReuseInterval(), 0.4 / w_max);  // JONSWAP's tail is light

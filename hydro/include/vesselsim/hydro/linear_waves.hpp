@@ -82,6 +82,10 @@ class LinearWaveField final : public WaveField {
   double Ramp(double t) const override;
   // Spectral moment m0 = sum a^2 / 2 and Hs = 4 sqrt(m0) of the components (REFERENCES.md).
   double SignificantHeight() const;
+  // The amplitude-weighted cubic mean frequency (sum a w^3 / sum a)^(1/3) [rad/s], at which the
+  // components' (w dt)^3 terms add up as they would at one frequency (the stations' reuse interval,
+  // sim/model_compiler.cpp); 0 without components.
+  double MeanCubicFrequency() const;
   double depth() const { return depth_; }  // [m] of water (infinite: deep)
 
  private:
