@@ -383,11 +383,12 @@ HullPressureIntegrator::WetSums& HullPressureIntegrator::WetSums::operator-=(con
   return *this;
 }
 
-bool HullPressureIntegrator::OutOfReach(const Cluster& c, const Pose& pose, double reach) {
+// Inline: both run once per box in every loop below (bench/chop_bench.cpp).
+inline bool HullPressureIntegrator::OutOfReach(const Cluster& c, const Pose& pose, double reach) {
   return (pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0;
 }
 
-int HullPressureIntegrator::Classify(const Cluster& c, const LinearField& depth, double margin) {
+inline int HullPressureIntegrator::Classify(const Cluster& c, const LinearField& depth, double margin) {
   const double centre_depth = depth.At(c.centre);
   const double extent = depth.gradient.cwiseAbs().dot(c.half) + margin;  // half the box's range of depth
   if (centre_depth + extent <= 0.0) return -1;
@@ -804,8 +805,9 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
   for (std::size_t j = 0; j < run.groups.size(); ++j) {
     const std::size_t gi = run.groups[j];
     const Cluster& g = groups_[gi];
-    // The cheap cull (the box cannot reach the highest crest) before the quadratic's bound.
-    const int group_state = OutOfReach(g, pose, reach) ? -1 : Classify(g, run_bound.depth, run_bound.margin);
+    // A group the bound leaves cut may still lie above the highest crest: then it is dry.
+    int group_state = Classify(g, run_bound.depth, run_bound.margin);
+    if (group_state == 0 && OutOfReach(g, pose, reach)) group_state = -1;
     if (group_state > 0) {
       ++stats.wet_groups;
       continue;

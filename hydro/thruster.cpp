@@ -39,11 +39,13 @@ double Thruster::Command(double pwm_us) const {
 
 double Thruster::ThrustAt(double n, double rho) const {
   const double kt = n >= 0 ? spec_.kt_forward : spec_.kt_reverse;
-  return kt * rho * n * std::abs(n) * std::pow(spec_.diameter, 4);
+  const double d2 = spec_.diameter * spec_.diameter;  // products, not pow: every thruster, every step
+  return kt * rho * n * std::abs(n) * d2 * d2;
 }
 
 double Thruster::TorqueAt(double n, double rho) const {
-  return spec_.kq * rho * n * std::abs(n) * std::pow(spec_.diameter, 5);
+  const double d2 = spec_.diameter * spec_.diameter;
+  return spec_.kq * rho * n * std::abs(n) * d2 * d2 * spec_.diameter;
 }
 
 double Thruster::TargetThrust(double pwm_us, double rho) const {
