@@ -383,7 +383,7 @@ HullPressureIntegrator::WetSums& HullPressureIntegrator::WetSums::operator-=(con
   return *this;
 }
 
-// Inline: both run once per box in every loop below (bench/chop_bench.cpp).
+// Inline: called per box in the hot loops below (bench/chop_bench.cpp).
 inline bool HullPressureIntegrator::OutOfReach(const Cluster& c, const Pose& pose, double reach) {
   return (pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0;
 }
@@ -468,29 +468,13 @@ void AddStreak(Sums& to, const std::vector<Sums>& before, std::size_t begin, std
 }
 }  // namespace
 
-template <bool kCalm, class FieldsAt>
-void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const FieldsAt& fields_at, Wrench& sum,
-                                            WetSums& calm_wet, PressureStats& stats) const {
-  const auto [depth, head] = fields_at(g.centre);
-  const int group_state = Classify(g, depth);
-  if (group_state < 0) {
-    ++stats.dry_groups;
-    return;
-  }
-  if (group_state > 0) {
-    ++stats.wet_groups;
-    if constexpr (kCalm) {
-      calm_wet += g.sums;
-    } else {
-      AddWet(g.sums, head, sum);
-    }
-    return;
-  }
-  for (std::size_t ci = g.begin; ci < g.end; ++ci) {
+template <bool kCalm>
+void HullPressureIntegrator::IntegrateClusters(std::size_t begin, std::size_t end, const LinearField& depth,
+                                               const LinearField& head, Wrench& sum, WetSums& calm_wet,
+                                               PressureStats& stats) const {
+  for (std::size_t ci = begin; ci < end; ++ci) {
     const Cluster& c = clusters_[ci];
-    const LinearField& cd = depth;
-    const LinearField& ch = head;
-    const int state = Classify(c, cd);
+    const int state = Classify(c, depth);
     if (state < 0) {
       ++stats.dry_clusters;
       continue;
@@ -500,20 +484,36 @@ void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const FieldsAt& fi
       if constexpr (kCalm) {
         calm_wet += c.sums;
       } else {
-        AddWet(c.sums, ch, sum);
+        AddWet(c.sums, head, sum);
       }
       continue;
     }
     ++stats.clipped_clusters;
     for (std::size_t i = c.begin; i < c.end; ++i) {
       const Triangle& tri = triangles_[i];
-      const std::array<double, 3> d{cd.At(tri.r[0]), cd.At(tri.r[1]), cd.At(tri.r[2])};
+      const std::array<double, 3> d{depth.At(tri.r[0]), depth.At(tri.r[1]), depth.At(tri.r[2])};
       const std::array<double, 3> h =
-          kCalm ? d : std::array<double, 3>{ch.At(tri.r[0]), ch.At(tri.r[1]), ch.At(tri.r[2])};
+          kCalm ? d : std::array<double, 3>{head.At(tri.r[0]), head.At(tri.r[1]), head.At(tri.r[2])};
       AddTriangle<kCalm>(tri, d, h, sum);
     }
     stats.clipped_triangles += c.end - c.begin;
   }
+}
+
+void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const LinearField& depth, const LinearField& head,
+                                            Wrench& sum, PressureStats& stats) const {
+  const int group_state = Classify(g, depth);
+  if (group_state < 0) {
+    ++stats.dry_groups;
+    return;
+  }
+  if (group_state > 0) {
+    ++stats.wet_groups;
+    AddWet(g.sums, head, sum);
+    return;
+  }
+  WetSums unused;  // waves: each wet cluster takes its own AddWet
+  IntegrateClusters<false>(g.begin, g.end, depth, head, sum, unused, stats);
 }
 
 // The stages below each add 3 F and 12 M per unit rho g to `sum`; the constant factors are applied once
@@ -539,7 +539,6 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
   // d = h = z = w . r + p_z, w the world down axis in body coordinates: exact and shared, so the wholly
   // wet parts are summed first and integrated once.
   const LinearField z{pose.R_NB.row(2).transpose(), pose.p_NB_N.z()};
-  const auto fields_at = [&z](const Vec3&) { return std::pair{z, z}; };
   WetSums calm_wet;
   const auto own = [&](std::size_t i) -> const WetSums& { return groups_[i].sums; };
   std::size_t streak = 0;  // groups [streak, g) are wholly wet
@@ -555,7 +554,7 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
       ++stats.dry_groups;
       continue;
     }
-    IntegrateGroup<true>(groups_[g], fields_at, sum, calm_wet, stats);  // cut: its clusters one by one
+    IntegrateClusters<true>(groups_[g].begin, groups_[g].end, z, z, sum, calm_wet, stats);  // cut
   }
   AddStreak(calm_wet, group_sums_before_, streak, groups_.size(), own);
   AddWet(calm_wet, z, sum);
@@ -689,8 +688,12 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
     for (std::size_t s = 0; s < level.stations.size(); ++s) {
       StationModel& model = models[level.offset + s];
       const Vec3 at = R * level.stations[s] + pose.p_NB_N;
-      // A station farther above the mean level than any wave can reach serves only dry groups.
-      if (level.radius[s] < 0 || at.z() + reach + level.radius[s] < 0) continue;
+      // A station farther above the mean level than any wave can reach serves only dry groups: its model
+      // is zero (calm water), which leaves them dry, and depends on the pose alone, not on an old call.
+      if (level.radius[s] < 0 || at.z() + reach + level.radius[s] < 0) {
+        model = StationModel{};
+        continue;
+      }
       Scratch::Reused* memo = reuse_lattice_ > 0 ? &scratch.reused[level.offset + s] : nullptr;
       const WaveExpansion e = ExpandStation(level, s, at, waves, t, memo, stats);
       // The expansion about its origin o (the station, or its lattice point) as quadratics in body
@@ -770,8 +773,8 @@ void HullPressureIntegrator::AddWet(const WetSums& w, const SecondSums& second, 
 void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Pose& pose, double reach,
                                                  const std::vector<StationModel>& models, Wrench& sum,
                                                  PressureStats& stats) const {
-  // d = z + zeta and h = z + q, z = w . r + p_z exactly, the waves from the run's station on each level.
-  // (A station too high for any crest kept an old model; it serves only groups culled below.)
+  // d = z + zeta and h = z + q, z = w . r + p_z exactly, the waves from the run's station on each level
+  // (zero from a station too high for any crest, ExpandAtStations).
   if (OutOfReach(run.box, pose, reach)) {
     stats.dry_groups += run.groups.size();
     return;
@@ -925,28 +928,25 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
     return Linearise(waves.ExpandToFirstOrder(at, t), centre_B, pose);
   };
   const Cluster& g = groups_[group];
-  WetSums unused;
-  {
-    // A group wholly below the depth where the short waves have died away takes one expansion.
-    // The pair is captured whole: clang before 16 cannot capture structured bindings in a lambda.
-    const auto at = exact_at(g.centre, clusters_.size() + group);
-    const auto& depth = at.first;
+  // A group wholly below the depth where the short waves have died away takes one expansion. Its
+  // linearised depth over the box is at most the depth at its centre, at most z there plus the highest
+  // crest: a group shallower than that is not expanded at all.
+  if ((pose.R_NB * g.centre + pose.p_NB_N).z() + reach >= deep_group_depth_) {
+    const auto [depth, head] = exact_at(g.centre, clusters_.size() + group);
     if (depth.At(g.centre) - depth.gradient.cwiseAbs().dot(g.half) >= deep_group_depth_) {
-      IntegrateGroup<false>(g, [&](const Vec3&) { return at; }, sum, unused, stats);
+      IntegrateGroup(g, depth, head, sum, stats);
       return;
     }
   }
+  WetSums unused;  // waves: each wet cluster takes its own AddWet
   for (std::size_t ci = g.begin; ci < g.end; ++ci) {
     const Cluster& c = clusters_[ci];
     if (OutOfReach(c, pose, reach)) {
       ++stats.dry_clusters;
       continue;
     }
-    const auto at = exact_at(c.centre, ci);
-    Cluster single = c;  // a group of one cluster: the same classification and integration
-    single.begin = ci;
-    single.end = ci + 1;
-    IntegrateGroup<false>(single, [&](const Vec3&) { return at; }, sum, unused, stats);
+    const auto [depth, head] = exact_at(c.centre, ci);
+    IntegrateClusters<false>(ci, ci + 1, depth, head, sum, unused, stats);
   }
 }
 

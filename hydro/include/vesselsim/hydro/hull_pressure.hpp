@@ -274,12 +274,16 @@ class HullPressureIntegrator {
   static int Classify(const Cluster& c, const LinearField& depth, double margin = 0);
   // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
   static void AddWet(const WetSums& sums, const LinearField& head, Wrench& sum);
-  // Integrates one group; fields_at(centre_B) gives the linear depth and head about a point.
-  // In calm water (one exact field for all) wholly wet parts go into calm_wet, for one AddWet at the end.
-  template <bool kCalm, class FieldsAt>
-  void IntegrateGroup(const Cluster& g, const FieldsAt& fields_at, Wrench& sum, WetSums& calm_wet,
+  // Integrates clusters_[begin, end) under one linear depth and head, each decided whole if it can be,
+  // else triangle by triangle. In calm water (one exact field for all) the wholly wet ones go into
+  // calm_wet, for one AddWet at the end.
+  template <bool kCalm>
+  void IntegrateClusters(std::size_t begin, std::size_t end, const LinearField& depth, const LinearField& head,
+                         Wrench& sum, WetSums& calm_wet, PressureStats& stats) const;
+  // The same for a group in waves, decided whole first if it can be.
+  void IntegrateGroup(const Cluster& g, const LinearField& depth, const LinearField& head, Wrench& sum,
                       PressureStats& stats) const;
-  // The same for a quadratic head.
+  // AddWet for a quadratic head, from the wet set's third moments (SecondSums).
   static void AddWet(const WetSums& sums, const SecondSums& second, const QuadraticField& head, Wrench& sum);
   // A quadratic depth over box `b` and the boxes inside it: its linearisation about b's centre, give or
   // take `margin`, the most its quadratic part can add over b (`curvature`: |c4| ... |c9| of the depth).
@@ -291,7 +295,8 @@ class HullPressureIntegrator {
   };
   static LinearBound BoundOver(const Cluster& b, const QuadraticField& depth, const std::array<double, 6>& curvature);
   // PressureWrench's stages, each adding 3 F and 12 M to `sum`: calm water (one exact field), and waves
-  // (the field expanded at the stations, or about every cluster in per-cluster mode).
+  // (the field expanded at the stations, about every cluster in per-cluster mode, or summed at every
+  // vertex a crest can reach in per-vertex mode).
   void IntegrateCalm(const Pose& pose, Wrench& sum, PressureStats& stats) const;
   void IntegrateInWaves(const Pose& pose, const WaveField& waves, double t, Scratch& scratch, Wrench& sum,
                         PressureStats& stats) const;
