@@ -1013,7 +1013,7 @@ WaveLevel HullPressureIntegrator::Level(std::size_t level) const {
 
 double HullPressureIntegrator::LevelError(std::size_t level, double k, double omega, const Pose& rest, double reach,
                                           double lift) const {
-  const double lattice_reach = ReuseReach(), wt = 0.5 * omega * reuse_interval_;
+  const double lattice_reach = ReuseReach();
   const DetailLevel& l = levels_.at(level);
   double area = 0, error = 0;
   for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -1025,31 +1025,36 @@ double HullPressureIntegrator::LevelError(std::size_t level, double k, double om
       for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) a += triangles_[i].S.norm();
     }
     const auto s = static_cast<std::size_t>(l.group_station[g]);
-    const double kr = k * ((grp.centre - l.stations[s]).norm() + half + lattice_reach);
+    const double r = (grp.centre - l.stations[s]).norm() + half + lattice_reach;
     const double depth = std::max(0.0, z - half - lift);
     area += a;
-    error += a * std::min(2.0, kr * kr * kr / 6 + kr * wt * wt / 2 + wt * wt * wt / 6) * std::exp(-k * depth);
+    error += a * RelativeWaveModelError(k, omega, r, 0.0, reuse_interval_) * std::exp(-k * depth);
   }
   return area > 0 ? error / area : 0.0;
 }
 
 namespace {
-double RelativeModelError(double k, double station_radius, double group_radius) {
-  const double kr = k * station_radius, kg = k * group_radius;
-  return std::min(2.0, kr * kr * kr / 6 + kg * kg / 2);
-}
 }  // namespace
 
-double MaxWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius) {
+double RelativeWaveModelError(double k, double omega, double station_radius, double group_radius, double interval) {
+  const double kr = k * station_radius, kg = k * group_radius, wt = 0.5 * omega * interval;
+  return std::min(2.0, kr * kr * kr / 6 + kg * kg / 2 + (kr + kg) * wt * wt / 2 + wt * wt * wt / 6);
+}
+
+double MaxWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius,
+                         double interval) {
   double bound = 0;
-  for (const auto& c : components) bound += std::abs(c.amplitude) * RelativeModelError(c.k, station_radius, group_radius);
+  for (const auto& c : components) {
+    bound += std::abs(c.amplitude) * RelativeWaveModelError(c.k, c.omega, station_radius, group_radius, interval);
+  }
   return bound;
 }
 
-double RmsWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius) {
+double RmsWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius,
+                         double interval) {
   double sum = 0;
   for (const auto& c : components) {
-    const double e = c.amplitude * RelativeModelError(c.k, station_radius, group_radius);
+    const double e = c.amplitude * RelativeWaveModelError(c.k, c.omega, station_radius, group_radius, interval);
     sum += 0.5 * e * e;
   }
   return std::sqrt(sum);

@@ -364,31 +364,27 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
 // spacing 0.1 / k_max (the sea's shortest wave, HullPressureIntegrator::SetReuse) and intervals of
 // 0.25 / w: a station is then at most 0.087 rad of that wave's phase from its expansion's point, and an
 // interval's ends 0.125 rad of w from its middle. The time terms left out of the model are k R (w dt)^2
-// / 2 and (w dt)^3 / 6 of each component's amplitude: for the stations, whose estimate bounds them
-// component by component (LevelError), w is the amplitude-weighted cubic mean frequency (sum a w^3 /
-// sum a)^(1/3), the one at which the sea's (w dt)^3 terms add up as they would at one frequency; for
-// the fallback, whose estimate leaves them out, the highest frequency w_max, where they are 0.8 % of k R
-// and 0.03 %. The levels are measured with the reuse on (the lattice offsets of the four poses, the time
-// offsets of the quarter-period samples; the samples at t = 0 sit on an interval's middle).
+// / 2 and (w dt)^3 / 6 of each component's amplitude, which both estimates bound component by component
+// (LevelError, RelativeWaveModelError); w is the amplitude-weighted cubic mean frequency (sum a w^3 /
+// sum a)^(1/3), the one at which the sea's (w dt)^3 terms add up as they would at one frequency. The
+// levels are measured with the reuse on (the lattice offsets of the four poses, the time offsets of the
+// quarter-period samples; the samples at t = 0 sit on an interval's middle).
 // bench/chop_bench.cpp, Tp 1.5 s chop: with intervals of 0.25 / w_max, 8.4 of its 52 stations were
 // summed a step, and it ran 115x against 66x every step; halving the lattice gave 83x, doubling it 130x
 // with the moment error 1.41 % -> 1.67 %. With 0.25 / w (0.46 / w_max there): 5.0 summed a step, 130x,
 // the moment error 1.42 % (Tp 2 s 136x -> 146x, 0.7 % -> 1.0 %; Tp 3 s with 256 components 179x ->
 // 189x, 1.1 % -> 1.4 %). A regular wave keeps 0.25 / w_max: doubling its interval moved the Cummins RAO
 // check (tests/experiments/rao_sweep_test.cpp) by 1 % in pitch at 4 rad/s, to 6.0 % off its frequency
-// domain. Intervals of 1.0 / w_max sent Tp 1.5 s to 84 stations, 102x; the clusters at 0.5 / w_max ran
-// Tp 1 s at 16.0x against 12.8x with the same errors, but their estimate would not have said so.
+// domain. Intervals of 1.0 / w_max sent Tp 1.5 s to 84 stations, 102x. The clusters took 0.25 / w_max
+// until their estimate counted the time terms too: with 0.25 / w (0.46 / w_max) Tp 1 s ran at 18.4x
+// against 14.3x, its force and moment 2.44 % and 4.12 % off the exact evaluation (2.43 %, 4.11 %).
 struct Reuse {
   double lattice = 0, interval = 0;  // [m], [s]; 0: none (a sea without components)
 };
-// `stations`: the stations' interval, else the fallback's.
-Reuse ReuseFor(const hydro::LinearWaveField& sea, bool stations) {
-  double k_max = 0, w_max = 0;
-  for (const auto& c : sea.components()) {
-    k_max = std::max(k_max, c.k);
-    w_max = std::max(w_max, c.omega);
-  }
-  const double w = stations ? sea.MeanCubicFrequency() : w_max;
+Reuse ReuseFor(const hydro::LinearWaveField& sea) {
+  double k_max = 0;
+  for (const auto& c : sea.components()) k_max = std::max(k_max, c.k);
+  const double w = sea.MeanCubicFrequency();
   return k_max > 0 && w > 0 ? Reuse{0.1 / k_max, 0.25 / w} : Reuse{};
 }
 
@@ -411,7 +407,7 @@ WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea
   stations.push_back(groups);
   for (int n : stations) empty_levels.push_back({n, 0, 0});
   auto pressure = std::make_shared<hydro::HullPressureIntegrator>(m.hull_B, empty_levels);
-  const Reuse reuse = ReuseFor(sea, true);
+  const Reuse reuse = ReuseFor(sea);
   pressure->SetReuse(reuse.lattice, reuse.interval);
   const LevelErrors e = MeasureLevelErrors(*pressure, m, sea, tolerance, strict_tolerance);
   std::vector<std::size_t> level = CheapestLevels(e, stations);
@@ -449,17 +445,16 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   // the shallowest depth where the group linearisation's RMS error is within tolerance. (The groups
   // are the same in every mode, so the per-vertex integrator's group radius serves.)
   // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
-  // half a cell's diagonal from the centre, which the estimates add to the group's and cluster's radii.
-  // (The time terms, third order here, are left out: k r (w dt)^2 / 2 and (w dt)^3 / 6 are 0.8 % of k r
-  // and 0.03 % for the shortest wave, ReuseFor.)
-  const Reuse reuse = ReuseFor(sea, false);
+  // half a cell's diagonal from the centre, which the estimates add to the group's and cluster's radii,
+  // and over an interval of time, whose terms they add too (ReuseFor).
+  const Reuse reuse = ReuseFor(sea);
   const double lattice_reach = hydro::HullPressureIntegrator::kReuseReachPerLattice * reuse.lattice;
   const double group_radius = per_vertex->GroupRadius() + lattice_reach;
   const auto deep_error = [&](double depth) {
     double sum = 0;
     for (const auto& c : sea.components()) {
-      const double kr = c.k * group_radius;
-      const double e = c.amplitude * std::exp(-c.k * depth) * std::min(2.0, kr * kr / 2);
+      const double e = c.amplitude * std::exp(-c.k * depth) *
+                       hydro::RelativeWaveModelError(c.k, c.omega, 0.0, group_radius, reuse.interval);
       sum += 0.5 * e * e;
     }
     return std::sqrt(sum);
@@ -469,7 +464,8 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
   per_cluster->SetReuse(reuse.lattice, reuse.interval);
   const double error = std::max(
-      hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius() + lattice_reach), deep_error(deep));
+      hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius() + lattice_reach, reuse.interval),
+      deep_error(deep));
   return {per_cluster, "clusters", error, {}};
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include <random>
 #include <unsupported/Eigen/FFT>
 
 #include "vesselsim/hydro/hull_pressure.hpp"
@@ -197,6 +198,38 @@ TEST(LinearWaves, SpaceTimeExpansionFollowsTheFieldOverItsInterval) {
     return std::abs(model.At(t0 + dt, sea.Ramp(t0 + dt)).head - sea.Expand(at, t0 + dt).head);
   };
   EXPECT_NEAR(error(0.04) / error(0.02), 8.0, 1.5);
+}
+
+TEST(LinearWaves, FirstOrderSpaceTimeExpansionStaysWithinItsEstimate) {
+  // The per-cluster fallback's model: the first-order expansion about (p, t0), reused at points up to r
+  // from p and times up to half an interval from t0. Per component its error is at most
+  // RelativeWaveModelError(k, w, 0, r, interval) of the amplitude: (k r)^2 / 2 in space, and the time
+  // terms k r (w dt)^2 / 2 + (w dt)^3 / 6 that the rates leave out. One component, sampled over the
+  // sphere of radius r and the interval: never above the estimate and close to it at worst (measured
+  // 3.23e-4 m against 3.29e-4 m), and above the estimate of space alone (3.07e-4 m), so the time
+  // terms are needed.
+  const double a = 0.01, w = 9.0, k = w * w / kG;  // a 0.76 m wave, as in Tp 1 s chop
+  const LinearWaveField sea({{a, w, k, 0.4, 1.1}}, INFINITY, 0.0);
+  const Vec3 p(0.3, -0.2, 0.0);
+  const double t0 = 5.0, r = 0.03, interval = 0.25 / w;  // the cluster radius; ReuseFor's interval
+  WaveExpansionInTime model;
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTime(p, t0, &model));
+  const double estimate = a * RelativeWaveModelError(k, w, 0.0, r, interval);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double dt = 0.5 * interval * unit(rng);
+    Vec3 u(unit(rng), unit(rng), unit(rng));
+    u *= r / u.norm();
+    const Vec3 at = p + u;
+    const WaveExpansion e = model.At(t0 + dt, 1.0);
+    worst = std::max({worst, std::abs(e.ElevationAt(at) - sea.Elevation(at.x(), at.y(), t0 + dt)),
+                      std::abs(e.HeadAt(at) - sea.DynamicHead(at, t0 + dt))});
+  }
+  EXPECT_LE(worst, estimate);
+  EXPECT_GT(worst, 0.9 * estimate);
+  EXPECT_GT(worst, a * RelativeWaveModelError(k, w, 0.0, r));
 }
 
 TEST(LinearWaves, BandsOfComponentsAddUpToTheWholeSeaAndDropOnlyWhatHasDecayed) {

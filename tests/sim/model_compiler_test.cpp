@@ -136,19 +136,15 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
     EXPECT_LE(m->wave_model_error_m, m->wave_model_tolerance_m);
   }
   // Stations and clusters alike reuse their expansions over a lattice of 0.1 / k_max, and intervals of
-  // 0.25 / w: w the amplitude-weighted cubic mean frequency for the stations, whose estimate bounds the
-  // time terms, and the highest for the clusters.
+  // 0.25 / w, w the amplitude-weighted cubic mean frequency: both estimates bound the time terms.
   for (const auto* m : {swell.get(), chop.get(), short_chop.get()}) {
     const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m->waves.get());
     ASSERT_NE(sea, nullptr);
     EXPECT_DOUBLE_EQ(m->pressure->ReuseLattice(), 0.1 / sea->components().back().k);
     double w_max = 0;
     for (const auto& c : sea->components()) w_max = std::max(w_max, c.omega);
-    const double w = m->wave_method == "stations" ? sea->MeanCubicFrequency() : w_max;
-    EXPECT_NEAR(m->pressure->ReuseInterval(), 0.25 / w, 1e-12);
-    if (m->wave_method == "stations") {
-      EXPECT_GT(m->pressure->ReuseInterval(), 0.4 / w_max);  // JONSWAP's tail is light
-    }
+    EXPECT_NEAR(m->pressure->ReuseInterval(), 0.25 / sea->MeanCubicFrequency(), 1e-12);
+    EXPECT_GT(m->pressure->ReuseInterval(), 0.4 / w_max);  // JONSWAP's tail is light
   }
   EXPECT_GT(chop->wave_stations, swell->wave_stations);
   EXPECT_EQ(short_chop->wave_method, "clusters");

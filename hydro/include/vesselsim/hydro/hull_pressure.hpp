@@ -375,11 +375,17 @@ class HullPressureIntegrator {
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,
 // in pressure head or elevation [m]: sum a k^3 R^3 / 6 + sum a k^2 r^2 / 2 (Taylor remainders).
-// Per component the relative error of the model is at most e_i = (k R)^3 / 6 + (k r)^2 / 2 (capped at
-// 2); MaxWaveModelError adds a_i e_i as if all were in phase, RmsWaveModelError takes the components'
-// random phases into account: sqrt(sum (a_i e_i)^2 / 2), comparable with the sea's standard deviation.
+// Per component the relative error of the model is at most e_i = (k R)^3 / 6 + (k r)^2 / 2, plus, for an
+// expansion reused over `interval` [s] (SetReuse; w t = w interval / 2 at its ends), the time terms
+// (k R + k r) (w t)^2 / 2 + (w t)^3 / 6 that its rates leave out (capped at 2); MaxWaveModelError adds
+// a_i e_i as if all were in phase, RmsWaveModelError takes the components' random phases into account:
+// sqrt(sum (a_i e_i)^2 / 2), comparable with the sea's standard deviation. RelativeWaveModelError is e_i
+// for a component of wave number k [rad/m] and frequency omega [rad/s].
 struct WaveComponent;
-double MaxWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius);
-double RmsWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius);
+double RelativeWaveModelError(double k, double omega, double station_radius, double group_radius, double interval = 0);
+double MaxWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius,
+                         double interval = 0);
+double RmsWaveModelError(const std::vector<WaveComponent>& components, double station_radius, double group_radius,
+                         double interval = 0);
 
 }  // namespace vesselsim::hydro
