@@ -921,11 +921,12 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
       if (Recall(scratch.reused_clusters[slot], waves, cell, ComponentBand{}, true, stats, [&](WaveExpansionInTime* e) {
             return waves.ExpandToFirstOrderInTime(cell.point, cell.t0, e);
           })) {
-        return Linearise(scratch.reused_clusters[slot].expansion.At(t, waves.Ramp(t)), centre_B, pose);
+        return Linearise(scratch.reused_clusters[slot].expansion.FirstOrderAt(t, waves.Ramp(t), at), at, centre_B, pose);
       }
     }
     ++stats.fresh_expansions;
-    return Linearise(waves.ExpandToFirstOrder(at, t), centre_B, pose);
+    const WaveExpansion e = waves.ExpandToFirstOrder(at, t);  // about `at` itself
+    return Linearise({e.elevation, e.elevation_gradient, e.head, e.head_gradient}, at, centre_B, pose);
   };
   const Cluster& g = groups_[group];
   // A group wholly below the depth where the short waves have died away takes one expansion. Its
@@ -951,17 +952,12 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
 }
 
 std::pair<HullPressureIntegrator::LinearField, HullPressureIntegrator::LinearField> HullPressureIntegrator::Linearise(
-    const WaveExpansion& e, const Vec3& centre_B, const Pose& pose) {
+    const WaveValues& v, const Vec3& c_N, const Vec3& centre_B, const Pose& pose) {
   const Mat3& R = pose.R_NB;
-  const Vec3 c_N = R * centre_B + pose.p_NB_N;
-  Eigen::Vector2d slope;
-  Vec3 head_gradient;
-  const double zeta = e.ElevationAt(c_N, &slope);
-  const double q = e.HeadAt(c_N, &head_gradient);
-  const Vec3 depth_gradient_B = R.transpose() * Vec3(slope.x(), slope.y(), 1.0);
-  const Vec3 head_gradient_B = R.transpose() * (head_gradient + Vec3::UnitZ());
-  return {LinearField{depth_gradient_B, c_N.z() + zeta - depth_gradient_B.dot(centre_B)},
-          LinearField{head_gradient_B, c_N.z() + q - head_gradient_B.dot(centre_B)}};
+  const Vec3 depth_gradient_B = R.transpose() * Vec3(v.elevation_gradient.x(), v.elevation_gradient.y(), 1.0);
+  const Vec3 head_gradient_B = R.transpose() * (v.head_gradient + Vec3::UnitZ());
+  return {LinearField{depth_gradient_B, c_N.z() + v.elevation - depth_gradient_B.dot(centre_B)},
+          LinearField{head_gradient_B, c_N.z() + v.head - head_gradient_B.dot(centre_B)}};
 }
 
 Wrench HullPressureIntegrator::PressureWrenchReference(const Pose& pose, double rho_g, const WaveField& waves,

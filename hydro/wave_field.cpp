@@ -24,6 +24,17 @@ WaveExpansion WaveExpansionInTime::At(double t, double r) const {
   return e;
 }
 
+WaveValues WaveExpansionInTime::FirstOrderAt(double t, double r, const Vec3& p_N) const {
+  const double dt = t - t0, dt2 = 0.5 * dt * dt;
+  const Vec3 d = p_N - at.origin;
+  WaveValues v;
+  v.elevation_gradient = r * (at.elevation_gradient + elevation_gradient_rate * dt);
+  v.elevation = r * (at.elevation + elevation_rate * dt + elevation_rate2 * dt2) + v.elevation_gradient.dot(d.head<2>());
+  v.head_gradient = r * (at.head_gradient + head_gradient_rate * dt);
+  v.head = r * (at.head + head_rate * dt + head_rate2 * dt2) + v.head_gradient.dot(d);
+  return v;
+}
+
 double WaveExpansion::ElevationAt(const Vec3& p_N, Eigen::Vector2d* gradient) const {
   const Eigen::Vector2d d = (p_N - origin).head<2>();
   const Eigen::Vector2d hd = elevation_hessian * d;

@@ -207,7 +207,7 @@ TEST(LinearWaves, FirstOrderSpaceTimeExpansionStaysWithinItsEstimate) {
   // terms k r (w dt)^2 / 2 + (w dt)^3 / 6 that the rates leave out. One component, sampled over the
   // sphere of radius r and the interval: never above the estimate and close to it at worst (measured
   // 3.23e-4 m against 3.29e-4 m), and above the estimate of space alone (3.07e-4 m), so the time
-  // terms are needed.
+  // terms are needed. FirstOrderAt, the per-cluster mode's shortcut, gives the same values.
   const double a = 0.01, w = 9.0, k = w * w / kG;  // a 0.76 m wave, as in Tp 1 s chop
   const LinearWaveField sea({{a, w, k, 0.4, 1.1}}, INFINITY, 0.0);
   const Vec3 p(0.3, -0.2, 0.0);
@@ -226,6 +226,14 @@ TEST(LinearWaves, FirstOrderSpaceTimeExpansionStaysWithinItsEstimate) {
     const WaveExpansion e = model.At(t0 + dt, 1.0);
     worst = std::max({worst, std::abs(e.ElevationAt(at) - sea.Elevation(at.x(), at.y(), t0 + dt)),
                       std::abs(e.HeadAt(at) - sea.DynamicHead(at, t0 + dt))});
+    // The mode's shortcut to the same values, without the whole expansion at t.
+    const WaveValues v = model.FirstOrderAt(t0 + dt, 1.0, at);
+    Eigen::Vector2d slope;
+    Vec3 head_gradient;
+    EXPECT_NEAR(v.elevation, e.ElevationAt(at, &slope), 1e-15);
+    EXPECT_NEAR(v.head, e.HeadAt(at, &head_gradient), 1e-15);
+    EXPECT_NEAR((v.elevation_gradient - slope).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((v.head_gradient - head_gradient).norm(), 0.0, 1e-15);
   }
   EXPECT_LE(worst, estimate);
   EXPECT_GT(worst, 0.9 * estimate);

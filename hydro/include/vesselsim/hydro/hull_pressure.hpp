@@ -312,9 +312,10 @@ class HullPressureIntegrator {
                                 Scratch& scratch, Wrench& sum, PressureStats& stats) const;
   void IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach, Scratch& scratch,
                           Wrench& sum, PressureStats& stats) const;
-  // Depth d = z + zeta and head h = z + q linearised about a body point from an expansion (its station's,
-  // or its own), in body coordinates.
-  static std::pair<LinearField, LinearField> Linearise(const WaveExpansion& e, const Vec3& centre_B, const Pose& pose);
+  // Depth d = z + zeta and head h = z + q linearised about a body point (centre_B, at c_N in the world)
+  // from the waves' values there, in body coordinates.
+  static std::pair<LinearField, LinearField> Linearise(const WaveValues& v, const Vec3& c_N, const Vec3& centre_B,
+                                                       const Pose& pose);
 
   std::vector<Vec3> vertices_B_;  // [m] the mesh's vertices, shared by its triangles
   std::vector<Triangle> triangles_;

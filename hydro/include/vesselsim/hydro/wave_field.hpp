@@ -31,6 +31,14 @@ struct WaveExpansion {
   double HeadAt(const Vec3& p_N, Vec3* gradient = nullptr) const;
 };
 
+// A field's elevation and dynamic head with their gradients at one point.
+struct WaveValues {
+  double elevation = 0;                                          // zeta [m]
+  Eigen::Vector2d elevation_gradient = Eigen::Vector2d::Zero();  // d zeta / d(x, y)
+  double head = 0;                                               // q [m]
+  Vec3 head_gradient = Vec3::Zero();                             // dq / d(x, y, z)
+};
+
 // The second-order model of a field before its ramp about a point and a time t0, in space and time:
 // the WaveExpansion at t0 and the time rates of its elevation, head, gradients, Hessians and velocity,
 // with the second rates of the elevation and the head. What the hull pressure computes once and
@@ -50,6 +58,10 @@ struct WaveExpansionInTime {
 
   // The expansion about the same point at time t, times the field's ramp r there.
   WaveExpansion At(double t, double r) const;
+  // Its first-order part at point p_N and time t, times the ramp r: all there is of a first-order
+  // expansion (ExpandToFirstOrderInTime's Hessians are zero), without building the whole expansion
+  // at t (the per-cluster mode takes one a cluster, every step).
+  WaveValues FirstOrderAt(double t, double r, const Vec3& p_N) const;
 };
 
 // Which of a field's components an expansion sums: those with index in [begin, end) in order of
