@@ -921,7 +921,8 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
       if (Recall(scratch.reused_clusters[slot], waves, cell, ComponentBand{}, true, stats, [&](WaveExpansionInTime* e) {
             return waves.ExpandToFirstOrderInTime(cell.point, cell.t0, e);
           })) {
-        return Linearise(scratch.reused_clusters[slot].expansion.FirstOrderAt(t, waves.Ramp(t), at), at, centre_B, pose);
+        const WaveExpansionInTime& reused = scratch.reused_clusters[slot].expansion;
+        return Linearise(reused.FirstOrderAt(t, waves.Ramp(t), at), at, centre_B, pose);
       }
     }
     ++stats.fresh_expansions;
@@ -1028,9 +1029,6 @@ double HullPressureIntegrator::LevelError(std::size_t level, double k, double om
   }
   return area > 0 ? error / area : 0.0;
 }
-
-namespace {
-}  // namespace
 
 double RelativeWaveModelError(double k, double omega, double station_radius, double group_radius, double interval) {
   const double kr = k * station_radius, kg = k * group_radius, wt = 0.5 * omega * interval;

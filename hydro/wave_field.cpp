@@ -11,13 +11,14 @@ WaveField::WaveField() {
 
 WaveExpansion WaveExpansionInTime::At(double t, double r) const {
   const double dt = t - t0, dt2 = 0.5 * dt * dt;
+  const WaveValues v = FirstOrderAt(t, r, at.origin);  // at the origin: the values and gradients
   WaveExpansion e;
   e.origin = at.origin;
-  e.elevation = r * (at.elevation + elevation_rate * dt + elevation_rate2 * dt2);
-  e.elevation_gradient = r * (at.elevation_gradient + elevation_gradient_rate * dt);
+  e.elevation = v.elevation;
+  e.elevation_gradient = v.elevation_gradient;
   e.elevation_hessian = r * (at.elevation_hessian + elevation_hessian_rate * dt);
-  e.head = r * (at.head + head_rate * dt + head_rate2 * dt2);
-  e.head_gradient = r * (at.head_gradient + head_gradient_rate * dt);
+  e.head = v.head;
+  e.head_gradient = v.head_gradient;
   e.head_hessian = r * (at.head_hessian + head_hessian_rate * dt);
   e.velocity = r * (at.velocity + at.acceleration * dt + acceleration_rate * dt2);
   e.acceleration = r * (at.acceleration + acceleration_rate * dt);
@@ -29,7 +30,8 @@ WaveValues WaveExpansionInTime::FirstOrderAt(double t, double r, const Vec3& p_N
   const Vec3 d = p_N - at.origin;
   WaveValues v;
   v.elevation_gradient = r * (at.elevation_gradient + elevation_gradient_rate * dt);
-  v.elevation = r * (at.elevation + elevation_rate * dt + elevation_rate2 * dt2) + v.elevation_gradient.dot(d.head<2>());
+  v.elevation =
+      r * (at.elevation + elevation_rate * dt + elevation_rate2 * dt2) + v.elevation_gradient.dot(d.head<2>());
   v.head_gradient = r * (at.head_gradient + head_gradient_rate * dt);
   v.head = r * (at.head + head_rate * dt + head_rate2 * dt2) + v.head_gradient.dot(d);
   return v;

@@ -373,9 +373,9 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
 // summed a step, and it ran 115x against 66x every step; halving the lattice gave 83x, doubling it 130x
 // with the moment error 1.41 % -> 1.67 %. With 0.25 / w (0.46 / w_max there): 5.0 summed a step, 130x,
 // the moment error 1.42 % (Tp 2 s 136x -> 146x, 0.7 % -> 1.0 %; Tp 3 s with 256 components 179x ->
-// 189x, 1.1 % -> 1.4 %). A regular wave keeps 0.25 / w_max: doubling its interval moved the Cummins RAO
-// check (tests/experiments/rao_sweep_test.cpp) by 1 % in pitch at 4 rad/s, to 6.0 % off its frequency
-// domain. Intervals of 1.0 / w_max sent Tp 1.5 s to 84 stations, 102x. The clusters took 0.25 / w_max
+// 189x, 1.1 % -> 1.4 %). A regular wave's 0.25 / w is 0.25 / w_max: doubling its interval moved the
+// Cummins RAO check (tests/experiments/rao_sweep_test.cpp) by 1 % in pitch at 4 rad/s, to 6.0 % off its
+// frequency domain. Intervals of 1.0 / w_max sent Tp 1.5 s to 84 stations, 102x. The clusters took 0.25 / w_max
 // until their estimate counted the time terms too: with 0.25 / w (0.46 / w_max) Tp 1 s ran at 18.4x
 // against 14.3x, its force and moment 2.44 % and 4.12 % off the exact evaluation (2.43 %, 4.11 %).
 struct Reuse {

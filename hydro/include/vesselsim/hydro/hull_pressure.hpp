@@ -31,10 +31,10 @@
 //   part over that box the margin), and a streak of wholly wet groups, consecutive in the k-d order,
 //   adds its sums as one difference of running sums (calm water too). The error is the expansions'
 //   third-order remainder, a (k R)^3 / 6 per component at distance R from its station (LevelError),
-//   which is what makes irregular seas affordable: S stations
-//   instead of every wet vertex, and short waves only on the levels fine enough for them. Which levels
-//   carry which band is the compiler's choice (sim/ ChooseStations): the cheapest within tolerance of
-//   the force and moment errors it measures level by level, and of LevelError.
+//   which is what makes irregular seas affordable: S stations instead of every wet vertex, and short
+//   waves only on the levels fine enough for them. Which levels carry which band is the compiler's
+//   choice (sim/ ChooseStations): the cheapest within tolerance of the force and moment errors it
+//   measures level by level, and of LevelError.
 //   Over time (SetReuse): a station's expansion is a space-time one (WaveExpansionInTime) about the
 //   nearest point of a lattice fixed in the world, at the middle of the interval of time it falls in;
 //   the steps that fall on the same point and interval reuse it, so a step sums the components only at
