@@ -118,7 +118,7 @@ HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, const
     levels_.push_back(std::move(level));
   }
   VESSELSIM_CHECK(!levels_.empty(), "a hull pressure integrator has at least one level of wave stations");
-  MeasureRadii();
+  radii_ = RadiiWithinReach(Pose{}, std::numeric_limits<double>::infinity());
   BuildRuns();
 }
 
@@ -328,30 +328,32 @@ HullPressureIntegrator::DetailLevel HullPressureIntegrator::PlaceStations(int st
 
 // Radii for the fallbacks' estimates: area-weighted means over the groups, so that one large flat panel
 // (a deck, usually dry) does not stand for the whole hull.
-void HullPressureIntegrator::MeasureRadii() {
+HullPressureIntegrator::Radii HullPressureIntegrator::RadiiWithinReach(const Pose& pose, double reach) const {
   const DetailLevel& first = levels_.front();
+  const Mat3 extent = pose.R_NB.cwiseAbs();  // a box's half sizes to its half heights in the world
+  Radii sum;
   double area = 0;
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     const Cluster& grp = groups_[g];
-    double a = 0;
+    const double station = (grp.centre - first.stations[static_cast<std::size_t>(first.group_station[g])]).norm();
     for (std::size_t c = grp.begin; c < grp.end; ++c) {
-      double ac = 0;
-      for (std::size_t i = clusters_[c].begin; i < clusters_[c].end; ++i) {
-        ac += triangles_[i].S.norm();
-      }
-      cluster_radius_ += ac * clusters_[c].half.norm();
-      a += ac;
+      const Cluster& cl = clusters_[c];
+      const double deepest = (pose.R_NB * cl.centre + pose.p_NB_N).z() + extent.row(2).dot(cl.half);
+      if (deepest + reach <= 0) continue;
+      double a = 0;
+      for (std::size_t i = cl.begin; i < cl.end; ++i) a += triangles_[i].S.norm();
+      area += a;
+      sum.cluster += a * cl.half.norm();
+      sum.group += a * grp.half.norm();
+      sum.station += a * (station + grp.half.norm());
     }
-    area += a;
-    group_radius_ += a * grp.half.norm();
-    const Vec3& station = first.stations[static_cast<std::size_t>(first.group_station[g])];
-    station_radius_ += a * ((grp.centre - station).norm() + grp.half.norm());
   }
   if (area > 0) {
-    group_radius_ /= area;
-    station_radius_ /= area;
-    cluster_radius_ /= area;
+    sum.cluster /= area;
+    sum.group /= area;
+    sum.station /= area;
   }
+  return sum;
 }
 
 double HullPressureIntegrator::EdgeLength(const Pose& pose, double reach) const {

@@ -430,26 +430,29 @@ WaveModelChoice ChooseStations(const Model& m, const hydro::LinearWaveField& sea
           {kWrenchTolerance * std::sqrt(force), kWrenchTolerance * std::sqrt(moment)}, within};
 }
 
-// Seas short for the groups. On a mesh whose edges are short for the waves, sum the components at every
-// vertex a crest can reach: exactly what the reference evaluation does, leaving only the mesh's linear
-// interpolation between vertices. Its estimate must sit well inside the tolerance: on facets long for
-// the waves the vertices' interpolation integrates worse than the clusters' centred expansions (the box
-// of tests/experiments/rao_sweep_test.cpp, 0.5 m facets, 15 % off in pitch with vertices at an
-// estimate of 0.85 tolerance, within 4 % with clusters).
-WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::LinearWaveField& sea, double tolerance) {
-  auto per_vertex = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerVertex);
-  const double vertex_error = hydro::RmsWaveModelError(sea.components(), 0.0, per_vertex->EdgeLength() / 2);
-  if (vertex_error <= 0.25 * tolerance) return {per_vertex, "vertices", vertex_error, {}};
-  // A coarse mesh: the field expanded about every cluster's centre (exact to first order there). Below
-  // some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one expansion:
-  // the shallowest depth where the group linearisation's RMS error is within tolerance. (The groups
-  // are the same in every mode, so the per-vertex integrator's group radius serves.)
+// Seas short for the groups: the field expanded about every cluster's centre (exact to first order
+// there), or summed at every vertex a crest can reach (exactly what the reference evaluation does,
+// leaving only the mesh's linear interpolation between vertices). The clusters are the cheaper (fewer
+// points than vertices, and reused over time) and serve whenever their estimate is within tolerance;
+// else the vertices, if their estimate sits well inside it: on facets long for the waves the vertices'
+// interpolation integrates worse than the clusters' centred expansions (the box of
+// tests/experiments/rao_sweep_test.cpp, 0.5 m facets, 15 % off in pitch with vertices at an estimate of
+// 0.85 tolerance, within 4 % with clusters); else the clusters, out of tolerance.
+// The estimates take the edges and radii of the part of the hull a crest can reach at rest: the dry
+// deck's large facets make no error.
+WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Pose& rest, const hydro::LinearWaveField& sea,
+                               double tolerance) {
+  const double reach = sea.MaxElevation();
+  // Below some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one
+  // expansion: the shallowest depth where the group linearisation's RMS error is within tolerance.
   // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
   // half a cell's diagonal from the centre, which the estimates add to the group's and cluster's radii,
   // and over an interval of time, whose terms they add too (ReuseFor).
   const Reuse reuse = ReuseFor(sea);
   const double lattice_reach = hydro::HullPressureIntegrator::kReuseReachPerLattice * reuse.lattice;
-  const double group_radius = per_vertex->GroupRadius() + lattice_reach;
+  const hydro::HullPressureIntegrator::Radii radii =
+      hydro::HullPressureIntegrator(hull, hydro::HullPressureIntegrator::kPerCluster).RadiiWithinReach(rest, reach);
+  const double group_radius = radii.group + lattice_reach;
   const auto deep_error = [&](double depth) {
     double sum = 0;
     for (const auto& c : sea.components()) {
@@ -461,12 +464,18 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Lin
   };
   double deep = 0;
   while (deep < 100 && deep_error(deep) > tolerance) deep += 0.01;
-  auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
-  per_cluster->SetReuse(reuse.lattice, reuse.interval);
-  const double error = std::max(
-      hydro::RmsWaveModelError(sea.components(), 0.0, per_cluster->ClusterRadius() + lattice_reach, reuse.interval),
-      deep_error(deep));
-  return {per_cluster, "clusters", error, {}};
+  const double cluster_error = std::max(
+      hydro::RmsWaveModelError(sea.components(), 0.0, radii.cluster + lattice_reach, reuse.interval), deep_error(deep));
+  const auto clusters = [&] {
+    auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
+    per_cluster->SetReuse(reuse.lattice, reuse.interval);
+    return WaveModelChoice{per_cluster, "clusters", cluster_error, {}};
+  };
+  if (cluster_error <= tolerance) return clusters();
+  auto per_vertex = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerVertex);
+  const double vertex_error = hydro::RmsWaveModelError(sea.components(), 0.0, per_vertex->EdgeLength(rest, reach) / 2);
+  if (vertex_error <= 0.25 * tolerance) return {per_vertex, "vertices", vertex_error, {}};
+  return clusters();
 }
 
 void ChooseWaveStations(Model& m, double ramp) {
@@ -485,7 +494,7 @@ void ChooseWaveStations(Model& m, double ramp) {
   WaveModelChoice choice = ChooseStations(m, *sea, m.wave_model_tolerance_m, 0.2 * sigma);
   if (!choice.within) {
     m.wave_model_tolerance_m = 0.2 * sigma;
-    choice = ChooseFallback(m.hull_B, *sea, m.wave_model_tolerance_m);
+    choice = ChooseFallback(m.hull_B, m.equilibrium.pose, *sea, m.wave_model_tolerance_m);
     m.warnings.push_back(choice.method == "vertices"
                              ? "the sea's short waves need the wave field at every hull vertex a crest can reach (of " +
                                    std::to_string(choice.pressure->VertexCount()) + "): slower"

@@ -253,5 +253,22 @@ TEST(HullPressure, StationsIntegrateAQuadraticHeadOverAWetBodyAsGaussSays) {
   EXPECT_LT((w.torque_B - torque).norm(), 1e-10 * torque.norm());
 }
 
+TEST(HullPressure, TheEstimatesRadiiCountOnlyWhatACrestCanReach) {
+  // The twin hull's deck (0.2 m above its origin) has the largest facets. Sunk 10 m, every cluster is
+  // under water and the radii are the whole hull's; lifted 10 m, none can be reached; floating with
+  // crests of 0.1 m, the deck is out of reach and the radii shrink to the struts' and pontoons'.
+  const HullPressureIntegrator hull(TwinHull(), HullPressureIntegrator::kPerCluster);
+  const auto at = [&](double z, double reach) { return hull.RadiiWithinReach(MakePose(z, 0, 0), reach); };
+  const HullPressureIntegrator::Radii sunk = at(10, 0.1), lifted = at(-10, 0.1), afloat = at(0, 0.1);
+  EXPECT_DOUBLE_EQ(sunk.cluster, hull.ClusterRadius());
+  EXPECT_DOUBLE_EQ(sunk.group, hull.GroupRadius());
+  EXPECT_DOUBLE_EQ(sunk.station, hull.StationRadius());
+  EXPECT_EQ(lifted.cluster, 0.0);
+  EXPECT_EQ(lifted.group, 0.0);
+  EXPECT_LT(afloat.cluster, 0.8 * hull.ClusterRadius());
+  EXPECT_GT(afloat.cluster, 0.0);
+  EXPECT_DOUBLE_EQ(at(0, INFINITY).cluster, hull.ClusterRadius());
+}
+
 }  // namespace
 }  // namespace vesselsim::hydro

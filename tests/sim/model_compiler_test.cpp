@@ -115,7 +115,7 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
   // The default SWATH (5 cm edges) in JONSWAP Hs 0.1 m. Tp 3 s and Tp 2 s take levels of detail, the
   // longest waves on 4 stations, the shorter Tp 2 s on more stations in all; each choice is within the
   // 2 % of force and moment it was chosen for, and within the head tolerance. Tp 1 s is short even for
-  // one station per group and falls to one expansion per cluster (README, bench/chop_bench).
+  // one station per group and falls to one expansion per cluster (README, bench/chop_bench.cpp).
   const auto swell = SwathInChop(3.0), chop = SwathInChop(2.0), short_chop = SwathInChop(1.0);
   for (const auto* m : {swell.get(), chop.get()}) {
     EXPECT_EQ(m->wave_method, "stations");
@@ -149,6 +149,12 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
   EXPECT_GT(chop->wave_stations, swell->wave_stations);
   EXPECT_EQ(short_chop->wave_method, "clusters");
   EXPECT_EQ(static_cast<std::size_t>(short_chop->wave_points), short_chop->pressure->ClusterCount());
+  // The clusters' estimate takes the radii of the part a crest can reach (0.030 m, where the whole
+  // hull's, half of it dry deck, is 0.142 m): within tolerance, so they serve before the vertices, which
+  // are slower (0.0045 m of head against 0.0050 m). Over the whole hull it read 0.0166 m.
+  EXPECT_LE(short_chop->wave_model_error_m, short_chop->wave_model_tolerance_m);
+  EXPECT_GT(short_chop->wave_model_error_m, 0.5 * short_chop->wave_model_tolerance_m);
+  for (const auto& w : short_chop->warnings) EXPECT_EQ(w.find("above the tolerance"), std::string::npos) << w;
 }
 
 TEST(ModelCompiler, TheChosenWaveModelHoldsTheExactEvaluationOverARangeOfSeas) {

@@ -157,10 +157,19 @@ class HullPressureIntegrator {
   Wrench PressureWrenchReference(const Pose& pose, double rho_g, const WaveField& waves, double t) const;
 
   std::size_t TriangleCount() const { return triangles_.size(); }
-  // Area-weighted mean distance from a station of the first level to the corners of the groups it
-  // serves, and from a group's centre to its corners [m]: the R and r of the fallbacks' estimates.
-  double StationRadius() const { return station_radius_; }
-  double GroupRadius() const { return group_radius_; }
+  // Area-weighted mean distances [m], over the clusters a crest `reach` above the mean level can reach
+  // in `pose`: from a station of the first level to the corners of the group it serves (station), from
+  // the group's centre to them (group) and from the cluster's centre to its own (cluster); the R and r
+  // of the fallbacks' estimates. A part no crest reaches (the deck) makes no error, and counting it
+  // would let its large facets set the radii (the default SWATH's cluster radius: 0.142 m over the
+  // whole hull, half of whose area is deck, 0.030 m within the reach of Tp 1 s chop).
+  struct Radii {
+    double station = 0, group = 0, cluster = 0;
+  };
+  Radii RadiiWithinReach(const Pose& pose, double reach) const;
+  // The same over the whole hull.
+  double StationRadius() const { return radii_.station; }
+  double GroupRadius() const { return radii_.group; }
   // Stations over the levels that carry components.
   std::size_t StationCount() const;
   // The components each level carries, [begin, end) per level (an empty band leaves the level out):
@@ -192,7 +201,7 @@ class HullPressureIntegrator {
   bool PerVertex() const { return per_vertex_; }
   bool PerCluster() const { return per_cluster_; }
   std::size_t ClusterCount() const { return clusters_.size(); }
-  double ClusterRadius() const { return cluster_radius_; }
+  double ClusterRadius() const { return radii_.cluster; }
   std::size_t VertexCount() const { return vertices_B_.size(); }
   // Area-weighted mean edge length [m]: the l of the per-vertex mode's interpolation error; of the
   // triangles a crest `reach` above the mean level can reach in `pose`, or of all.
@@ -262,7 +271,6 @@ class HullPressureIntegrator {
   void BuildGroups(const std::vector<std::size_t>& ends);
   void BuildSecondSums();
   DetailLevel PlaceStations(int stations) const;
-  void MeasureRadii();
   // Adds 3 F and 12 M (per unit rho g) of one triangle with vertex depths d and heads h; kHeadIsDepth
   // when h = d (calm water).
   template <bool kHeadIsDepth>
@@ -350,7 +358,7 @@ class HullPressureIntegrator {
   };
   std::vector<StationRun> runs_;
   void BuildRuns();
-  double station_radius_ = 0, group_radius_ = 0, cluster_radius_ = 0;
+  Radii radii_;  // over the whole hull
   bool per_vertex_ = false;   // waves: the field is summed at every vertex a crest can reach
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
   double deep_group_depth_ = 1e300;
