@@ -3,7 +3,9 @@
 // of the pressure wrench the run uses against the exact evaluation at every vertex
 // (HullPressureIntegrator::PressureWrenchReference) on the states the run passes through: RMS of the
 // difference over RMS of the exact wrench's fluctuation, force and moment. Counters: real_time_factor
-// (simulated seconds per CPU second), force_error and moment_error (fractions), wave_points (wave
+// (simulated seconds per CPU second), force_error and moment_error (fractions), resolved_force_error
+// and resolved_moment_error (against the evaluation on the subdivided hull, MeasureError),
+// mesh_force_error and mesh_moment_error (the exact evaluation's own against it), wave_points (wave
 // expansions or vertices per step, averaged) and fresh_expansions (of the expansions, those summed
 // afresh rather than reused, HullPressureIntegrator::SetReuse).
 //
@@ -38,16 +40,35 @@ std::shared_ptr<const sim::Model> ChopModel(double tp, int components, std::vect
   return sim::Compile(scenario::LoadScenario(VESSELSIM_SOURCE_DIR "/scenarios/swath_jonswap.yaml", more));
 }
 
-// Every 50th step over 10 s after the ramp: the run's wrench and the exact one on the same state.
-hydro::WrenchError MeasureError(const sim::Model& m, sim::Simulator& simulator, sim::State& s) {
-  std::vector<hydro::Wrench> fast, exact;
+// The exact evaluation at every vertex interpolates the head linearly between vertices, so on waves
+// short for the facets it is itself off the Froude-Krylov wrench of the hull's surface by about
+// sum a (k l)^2 / 8 (l the edge). The resolved evaluation is the same on the hull subdivided three
+// times (hydro::Subdivided: the same facets, each in 64, edges an eighth), where that error is 1/64th.
+// Tp 1 s chop, 100 states: the exact evaluation on the default mesh is 1.36 % / 1.92 % (force /
+// moment) off once-subdivided, 1.66 % / 2.31 % twice and 1.75 % / 2.43 % three times.
+constexpr int kResolvingSubdivisions = 3;
+
+struct ChopErrors {
+  hydro::WrenchError exact;     // the run's wrench against the exact evaluation (the goal's measure)
+  hydro::WrenchError resolved;  // the run's wrench against the resolved evaluation
+  hydro::WrenchError mesh;      // the exact evaluation itself against the resolved one
+};
+
+// Every 50th step over 10 s after the ramp: the run's wrench and the exact and resolved ones on the
+// same state.
+ChopErrors MeasureError(const sim::Model& m, sim::Simulator& simulator, sim::State& s) {
+  const hydro::HullPressureIntegrator resolving(hydro::Subdivided(m.hull_B, kResolvingSubdivisions),
+                                                hydro::HullPressureIntegrator::kPerVertex);
+  std::vector<hydro::Wrench> fast, exact, resolved;
   for (int i = 0; i < 5000; ++i) {
     simulator.Step(s);
     if (i % 50 != 0) continue;
     fast.push_back(m.pressure->PressureWrench(s.pose(), m.rho * m.g, *m.waves, s.t));
     exact.push_back(m.pressure->PressureWrenchReference(s.pose(), m.rho * m.g, *m.waves, s.t));
+    resolved.push_back(resolving.PressureWrench(s.pose(), m.rho * m.g, *m.waves, s.t));
   }
-  return hydro::RelativeRmsError(fast, exact, exact);
+  return {hydro::RelativeRmsError(fast, exact, exact), hydro::RelativeRmsError(fast, resolved, resolved),
+          hydro::RelativeRmsError(exact, resolved, resolved)};
 }
 
 void BM_Chop(benchmark::State& bench) {
@@ -56,7 +77,7 @@ void BM_Chop(benchmark::State& bench) {
   sim::Simulator simulator(model);
   sim::State s = simulator.InitialState();
   for (int i = 0; i < 5000; ++i) simulator.Step(s);  // past the 10 s ramp
-  const hydro::WrenchError error = MeasureError(*model, simulator, s);
+  const ChopErrors error = MeasureError(*model, simulator, s);
   const sim::State start = s;
   std::int64_t steps = 0;
   hydro::PressureStats stats;
@@ -80,8 +101,12 @@ void BM_Chop(benchmark::State& bench) {
   }
   bench.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(steps) * model->dt, benchmark::Counter::kIsRate);
-  bench.counters["force_error"] = error.force;
-  bench.counters["moment_error"] = error.moment;
+  bench.counters["force_error"] = error.exact.force;
+  bench.counters["moment_error"] = error.exact.moment;
+  bench.counters["resolved_force_error"] = error.resolved.force;
+  bench.counters["resolved_moment_error"] = error.resolved.moment;
+  bench.counters["mesh_force_error"] = error.mesh.force;
+  bench.counters["mesh_moment_error"] = error.mesh.moment;
   bench.counters["wave_points"] = points;
   bench.counters["fresh_expansions"] = fresh;
 }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
+#include <utility>
 
 namespace vesselsim::hydro {
 
@@ -15,6 +16,31 @@ void TriangleMesh::Append(const TriangleMesh& other) {
 
 void TriangleMesh::Transform(const Mat3& R, const Vec3& t) {
   for (auto& v : vertices) v = R * v + t;
+}
+
+TriangleMesh Subdivided(const TriangleMesh& mesh, int times) {
+  TriangleMesh out = mesh;
+  for (int pass = 0; pass < times; ++pass) {
+    TriangleMesh finer;
+    finer.vertices = out.vertices;
+    std::unordered_map<std::uint64_t, int> midpoint;  // by the edge's sorted vertex pair
+    const auto middle = [&](int a, int b) {
+      const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
+      const auto [it, fresh] = midpoint.try_emplace(lo << 32 | hi, static_cast<int>(finer.vertices.size()));
+      if (fresh) finer.vertices.push_back(0.5 * (out.vertices[a] + out.vertices[b]));
+      return it->second;
+    };
+    finer.triangles.reserve(4 * out.triangles.size());
+    for (const auto& [a, b, c] : out.triangles) {
+      const int ab = middle(a, b), bc = middle(b, c), ca = middle(c, a);
+      finer.triangles.push_back({a, ab, ca});
+      finer.triangles.push_back({ab, b, bc});
+      finer.triangles.push_back({ca, bc, c});
+      finer.triangles.push_back({ab, bc, ca});
+    }
+    out = std::move(finer);
+  }
+  return out;
 }
 
 MeshClosure CheckClosure(const TriangleMesh& mesh) {

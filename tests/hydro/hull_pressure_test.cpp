@@ -8,6 +8,7 @@
 #include "vesselsim/hydro/hull_pressure.hpp"
 #include "vesselsim/hydro/hull_shapes.hpp"
 #include "vesselsim/hydro/hydrostatics.hpp"
+#include "vesselsim/hydro/linear_waves.hpp"
 
 namespace vesselsim::hydro {
 namespace {
@@ -268,6 +269,36 @@ TEST(HullPressure, TheEstimatesRadiiCountOnlyWhatACrestCanReach) {
   EXPECT_LT(afloat.cluster, 0.8 * hull.ClusterRadius());
   EXPECT_GT(afloat.cluster, 0.0);
   EXPECT_DOUBLE_EQ(at(0, INFINITY).cluster, hull.ClusterRadius());
+}
+
+TEST(HullPressure, ExactEvaluationConvergesOnTheSubdividedHullToGaussAsTheEdgeSquared) {
+  // The exact evaluation interpolates the head linearly between vertices: on facets long for the wave
+  // it is off the true Froude-Krylov force by about a (k l)^2 / 8, and Subdivided halves l. A box wholly
+  // under a regular deep-water wave (k l = 2.1 along the wave on the coarse mesh) against Gauss:
+  // F = -rho g int grad h dV, with h = z + q, q = a e^{-kz} cos(w t - k x + phi) (linear_waves.hpp),
+  // grad q = a k e^{-kz} (sin theta, 0, -cos theta).
+  const double a = 0.05, k = 8.0, x0 = -0.4, x1 = 0.4, y0 = -0.15, y1 = 0.15, z0 = 0.1, z1 = 0.3;
+  const LinearWaveField wave({WaveComponent{a, std::sqrt(k * 9.81), k, 0.0, 0.3}}, INFINITY, 0.0);
+  const double t = 0.7, w = std::sqrt(k * 9.81);
+  const double th0 = w * t - k * x0 + 0.3, th1 = w * t - k * x1 + 0.3;
+  const double Z = (std::exp(-k * z0) - std::exp(-k * z1)) / k, W = y1 - y0;
+  const Vec3 gauss = -kRhoG * a * W * Z * Vec3(std::cos(th1) - std::cos(th0), 0.0, std::sin(th1) - std::sin(th0));
+  const TriangleMesh box = MakeBox(Vec3(0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * (z0 + z1)), Vec3(x1 - x0, y1 - y0, z1 - z0), 3);
+  double last = 0;
+  for (int times = 0; times <= 3; ++times) {
+    const HullPressureIntegrator hull(Subdivided(box, times), HullPressureIntegrator::kPerVertex);
+    const Vec3 waves = hull.PressureWrenchReference(Pose{}, kRhoG, wave, t).force_B -
+                       hull.PressureWrenchReference(Pose{}, kRhoG, CalmWater{}, t).force_B;
+    const double error = (waves - gauss).norm() / gauss.norm();
+    if (times == 0) {
+      EXPECT_GT(error, 0.3);  // (k l)^2 / 8 = 0.57 on the facets along the wave
+    } else {
+      EXPECT_NEAR(last / error, 4.0, 0.4) << times;  // second order in the edge
+    }
+    RecordProperty("error_" + std::to_string(times), std::to_string(error));
+    last = error;
+  }
+  EXPECT_LT(last, 0.007);  // measured 0.40, 0.094, 0.023 and 0.0058 of the force (ratios 4.3, 4.1, 4.0)
 }
 
 }  // namespace

@@ -28,6 +28,25 @@ TEST(TriangleMesh, CylinderIsClosedWithTheTrueCylindersVolume) {
   }
 }
 
+TEST(TriangleMesh, SubdividingKeepsTheSurfaceAndQuartersEveryFacet) {
+  // Each facet split in its own plane: closed still, and the same surface, so its area and volume
+  // integrals are the same to round-off.
+  const TriangleMesh c = MakeCylinder(Vec3(-0.5, 0.1, 0.2), Vec3(0.5, 0.1, 0.2), 0.05, 16, 4);
+  const TriangleMesh twice = Subdivided(c, 2);
+  EXPECT_TRUE(CheckClosure(twice).closed());
+  EXPECT_EQ(twice.TriangleCount(), 16 * c.TriangleCount());
+  // Every edge shared by two facets gains one midpoint: V + E vertices after one pass (E = 3 T / 2).
+  EXPECT_EQ(Subdivided(c, 1).vertices.size(), c.vertices.size() + 3 * c.TriangleCount() / 2);
+  const VolumeIntegrals v = IntegrateVolume(c), v2 = IntegrateVolume(twice);
+  EXPECT_NEAR(v2.volume, v.volume, 1e-15);
+  EXPECT_LT((v2.first - v.first).norm(), 1e-15);
+  EXPECT_LT((v2.second - v.second).norm(), 1e-15);
+  const SurfaceIntegrals s = IntegrateSurface(c), s2 = IntegrateSurface(twice);
+  EXPECT_NEAR(s2.area, s.area, 1e-14);
+  EXPECT_LT((s2.second - s.second).norm(), 1e-15);
+  EXPECT_EQ(Subdivided(c, 0).TriangleCount(), c.TriangleCount());
+}
+
 TEST(TriangleMesh, OutwardWindingGivesPositiveVolumeAndReversedWindingIsNotClosed) {
   TriangleMesh box = MakeBox(Vec3::Zero(), Vec3::Ones(), 1);
   EXPECT_GT(IntegrateVolume(box).volume, 0);

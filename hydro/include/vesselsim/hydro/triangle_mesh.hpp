@@ -20,6 +20,11 @@ struct TriangleMesh {
   std::size_t TriangleCount() const { return triangles.size(); }
 };
 
+// Every triangle split into four at its edges' midpoints, `times` times over: the same surface (each
+// new facet lies in its parent's plane, shared edges are split once), every edge halved each time. A
+// field interpolated linearly between the vertices (the pressure head, hull_pressure.hpp) converges on
+// it as the edge squared.
+TriangleMesh Subdivided(const TriangleMesh& mesh, int times = 1);
 // Watertightness: every edge must be used exactly twice, once in each direction.
 struct MeshClosure {
   std::size_t boundary_edges = 0;     // used once
