@@ -449,6 +449,13 @@ RunResult Run(const std::shared_ptr<const sim::Model>& model, const RunOptions& 
     // Measured when the scenario was compiled (sim/model_compiler.cpp): against the exact evaluation.
     j["wave_model"]["force_error"] = m.wave_measured_error.force;
     j["wave_model"]["moment_error"] = m.wave_measured_error.moment;
+    // The same against the evaluation on the hull subdivided where its facets are long for the waves,
+    // and the exact evaluation's own difference from that (the mesh's).
+    j["wave_model"]["resolving_subdivisions"] = m.wave_resolving_subdivisions;
+    j["wave_model"]["resolved_force_error"] = m.wave_resolved_error.force;
+    j["wave_model"]["resolved_moment_error"] = m.wave_resolved_error.moment;
+    j["wave_model"]["mesh_force_error"] = m.wave_mesh_error.force;
+    j["wave_model"]["mesh_moment_error"] = m.wave_mesh_error.moment;
     if (m.wave_method == "stations") {  // what the levels were chosen on (sim/model_compiler.cpp)
       j["wave_model"]["estimated_force_error"] = m.wave_estimated_error.force;
       j["wave_model"]["estimated_moment_error"] = m.wave_estimated_error.moment;

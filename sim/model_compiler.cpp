@@ -3,6 +3,7 @@
 #include <deque>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -163,16 +164,41 @@ NaturalPeriods EstimateNaturalPeriods(const Mat6& M, const hydro::HydrostaticRep
 // boat's own motion adds to, so its figures are smaller.
 constexpr int kWaveErrorStates = 16;
 
+// The exact evaluation is the mesh's linear interpolation of the head between vertices, off the
+// surface's own Froude-Krylov wrench by about (k l)^2 / 8 (l the edge of the facets a crest can reach,
+// k the sea's shortest wave): the resolved evaluation subdivides the hull (hydro::Subdivided, the same
+// facets) until that is at most 1 %, up to three times and 400,000 triangles. The default SWATH: none
+// at Tp 3 s, three at Tp 1 s (bench/chop_bench.cpp: there the exact evaluation is 1.7 % / 2.8 % off
+// the hull subdivided three times, and 1.6 % / 2.3 % off it twice on 100 other states, so three
+// leave about a tenth of its error).
+int ResolvingSubdivisions(const Model& m, const hydro::LinearWaveField& sea) {
+  double k_max = 0;
+  for (const auto& c : sea.components()) k_max = std::max(k_max, c.k);
+  const double edge = hydro::HullPressureIntegrator(m.hull_B, hydro::HullPressureIntegrator::kPerVertex)
+                          .EdgeLength(m.equilibrium.pose, sea.MaxElevation());
+  int times = 0;
+  for (double kl = k_max * edge, triangles = 4.0 * static_cast<double>(m.hull_B.TriangleCount());
+       times < 3 && kl * kl / 8 > 0.01 && triangles <= 4e5; kl /= 2, triangles *= 4) {
+    ++times;
+  }
+  return times;
+}
+
 struct WaveErrorSample {
   hydro::Pose pose;
   double t = 0;
-  hydro::Wrench exact;
-  hydro::Wrench waves;  // exact less the calm water's
+  hydro::Wrench exact, resolved;
+  hydro::Wrench waves, resolved_waves;  // each less the calm water's on its mesh
 };
 
-std::vector<WaveErrorSample> SampleWaveStates(const Model& m, const hydro::LinearWaveField& sea, double ramp) {
+std::vector<WaveErrorSample> SampleWaveStates(const Model& m, const hydro::LinearWaveField& sea, double ramp,
+                                              int subdivisions) {
   // The exact evaluation by the per-vertex mode: the reference's own sums, by SIMD (hull_pressure.hpp).
   const hydro::HullPressureIntegrator exact(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
+  const std::optional<hydro::HullPressureIntegrator> resolving =
+      subdivisions > 0 ? std::optional<hydro::HullPressureIntegrator>(std::in_place, hydro::Subdivided(m.hull_B, subdivisions),
+                                                                       hydro::HullPressureIntegrator::kPerVertex)
+                       : std::nullopt;
   std::mt19937_64 rng(20261222);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<WaveErrorSample> samples;
@@ -182,25 +208,42 @@ std::vector<WaveErrorSample> SampleWaveStates(const Model& m, const hydro::Linea
     s.pose.R_NB = hydro::RotationFromEuler(5 * deg * u(rng), 5 * deg * u(rng), base::kPi * u(rng));
     s.pose.p_NB_N = m.equilibrium.pose.p_NB_N + Vec3(2 * u(rng), 2 * u(rng), 0.5 * sea.SignificantHeight() * u(rng));
     s.t = ramp + 50 * (u(rng) + 1);
-    s.exact = exact.PressureWrench(s.pose, m.rho * m.g, sea, s.t);
-    const hydro::Wrench calm = exact.PressureWrench(s.pose, m.rho * m.g, hydro::CalmWater{}, s.t);
-    s.waves.force_B = s.exact.force_B - calm.force_B;
-    s.waves.torque_B = s.exact.torque_B - calm.torque_B;
+    const auto evaluate = [&](const hydro::HullPressureIntegrator& on, hydro::Wrench& wrench, hydro::Wrench& waves) {
+      wrench = on.PressureWrench(s.pose, m.rho * m.g, sea, s.t);
+      const hydro::Wrench calm = on.PressureWrench(s.pose, m.rho * m.g, hydro::CalmWater{}, s.t);
+      waves.force_B = wrench.force_B - calm.force_B;
+      waves.torque_B = wrench.torque_B - calm.torque_B;
+    };
+    evaluate(exact, s.exact, s.waves);
+    if (resolving) {
+      evaluate(*resolving, s.resolved, s.resolved_waves);
+    } else {
+      s.resolved = s.exact;
+      s.resolved_waves = s.waves;
+    }
     samples.push_back(s);
   }
   return samples;
 }
 
-WaveModelError MeasureWaveError(const hydro::HullPressureIntegrator& pressure, const Model& m,
-                                const hydro::LinearWaveField& sea, const std::vector<WaveErrorSample>& samples) {
-  std::vector<hydro::Wrench> model, exact, waves;
+// The model against the exact evaluation and against the resolved one, and the exact against the
+// resolved: each over the waves' part of its reference.
+struct WaveErrors {
+  WaveModelError exact, resolved, mesh;
+};
+WaveErrors MeasureWaveError(const hydro::HullPressureIntegrator& pressure, const Model& m,
+                            const hydro::LinearWaveField& sea, const std::vector<WaveErrorSample>& samples) {
+  std::vector<hydro::Wrench> model, exact, waves, resolved, resolved_waves;
   hydro::HullPressureIntegrator::Scratch scratch;
   for (const auto& s : samples) {
     model.push_back(pressure.PressureWrench(s.pose, m.rho * m.g, sea, s.t, nullptr, &scratch));
     exact.push_back(s.exact);
     waves.push_back(s.waves);
+    resolved.push_back(s.resolved);
+    resolved_waves.push_back(s.resolved_waves);
   }
-  return hydro::RelativeRmsError(model, exact, waves);
+  return {hydro::RelativeRmsError(model, exact, waves), hydro::RelativeRmsError(model, resolved, resolved_waves),
+          hydro::RelativeRmsError(exact, resolved, resolved_waves)};
 }
 
 struct WaveModelChoice {
@@ -519,7 +562,20 @@ void ChooseWaveStations(Model& m, double ramp) {
     m.wave_estimated_error = choice.estimated;
     m.wave_wrench_tolerance = kWrenchTolerance;
   }
-  m.wave_measured_error = MeasureWaveError(*chosen, m, *sea, SampleWaveStates(m, *sea, ramp));
+  m.wave_resolving_subdivisions = ResolvingSubdivisions(m, *sea);
+  const WaveErrors measured = MeasureWaveError(*chosen, m, *sea, SampleWaveStates(m, *sea, ramp, m.wave_resolving_subdivisions));
+  m.wave_measured_error = measured.exact;
+  m.wave_resolved_error = measured.resolved;
+  m.wave_mesh_error = measured.mesh;
+  if (std::max(measured.mesh.force, measured.mesh.moment) > kWrenchTolerance) {
+    m.warnings.push_back("the hull mesh is coarse for the sea's short waves: the exact evaluation at its vertices is " +
+                         scenario::FormatNumber(100 * measured.mesh.force, 2) + " % (force) and " +
+                         scenario::FormatNumber(100 * measured.mesh.moment, 2) + " % (moment) off the hull subdivided " +
+                         std::to_string(m.wave_resolving_subdivisions) + " times, the wave model " +
+                         scenario::FormatNumber(100 * measured.resolved.force, 2) + " % and " +
+                         scenario::FormatNumber(100 * measured.resolved.moment, 2) +
+                         " %; refine the hull mesh for the waves' own force");
+  }
   if (choice.error > m.wave_model_tolerance_m) {
     double k_max = 0;
     for (const auto& c : sea->components()) k_max = std::max(k_max, c.k);

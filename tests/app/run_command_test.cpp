@@ -196,6 +196,16 @@ TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
   // The stations' expansions reused over a lattice and intervals of time (hull_pressure.hpp).
   EXPECT_GT(w.at("reuse_lattice_m").get<double>(), 0.0);
   EXPECT_GT(w.at("reuse_interval_s").get<double>(), 0.0);
+  // Against the hull subdivided once (Tp 2 s's shortest waves on 5 cm facets, sim/model_compiler.cpp):
+  // the exact evaluation's own error is small beside the model's (0.1 % / 0.2 % against 0.6 % / 1.6 %).
+  EXPECT_EQ(w.at("resolving_subdivisions").get<int>(), 1);
+  for (const char* key : {"force", "moment"}) {
+    const std::string resolved = std::string("resolved_") + key + "_error", mesh = std::string("mesh_") + key + "_error";
+    EXPECT_GT(w.at(resolved).get<double>(), 0.0) << key;
+    EXPECT_LT(w.at(resolved).get<double>(), 0.1) << key;
+    EXPECT_GT(w.at(mesh).get<double>(), 0.0) << key;
+    EXPECT_LT(w.at(mesh).get<double>(), 0.5 * w.at(std::string(key) + "_error").get<double>()) << key;
+  }
 }
 
 // A second run into a folder that a live run holds is refused, before it simulates anything.

@@ -157,6 +157,30 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
   for (const auto& w : short_chop->warnings) EXPECT_EQ(w.find("above the tolerance"), std::string::npos) << w;
 }
 
+TEST(ModelCompiler, TheWaveModelIsAlsoMeasuredAgainstTheHullResolvedForTheWaves) {
+  // On the default SWATH's 5 cm facets Tp 1 s's shortest waves (0.18 m) are short: the exact
+  // evaluation at the vertices interpolates their head badly, and the compiler measures against the
+  // hull subdivided three times as well (16 states, sim/model_compiler.cpp). Measured: the exact
+  // evaluation 2.2 % / 2.3 % off it (force / moment, over the waves' own), which the run warns of; the
+  // clusters 1.4 % / 1.9 %, within issue 13's 2 % (3.3 % / 3.4 % off the exact evaluation itself).
+  // Tp 3 s waves are long for the facets: nothing to subdivide, and the two measurements are one.
+  const auto short_chop = SwathInChop(1.0), swell = SwathInChop(3.0);
+  EXPECT_EQ(short_chop->wave_resolving_subdivisions, 3);
+  EXPECT_GT(short_chop->wave_mesh_error.force, 0.02);
+  EXPECT_GT(short_chop->wave_mesh_error.moment, 0.02);
+  EXPECT_LT(short_chop->wave_resolved_error.force, 0.02);
+  EXPECT_LT(short_chop->wave_resolved_error.moment, 0.02);
+  EXPECT_GT(short_chop->wave_measured_error.moment, 0.02);
+  bool warned = false;
+  for (const auto& w : short_chop->warnings) warned = warned || w.find("the hull mesh is coarse") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_EQ(swell->wave_resolving_subdivisions, 0);
+  EXPECT_EQ(swell->wave_resolved_error.force, swell->wave_measured_error.force);
+  EXPECT_EQ(swell->wave_resolved_error.moment, swell->wave_measured_error.moment);
+  EXPECT_EQ(swell->wave_mesh_error.force, 0.0);
+  for (const auto& w : swell->warnings) EXPECT_EQ(w.find("the hull mesh is coarse"), std::string::npos) << w;
+}
+
 TEST(ModelCompiler, TheChosenWaveModelHoldsTheExactEvaluationOverARangeOfSeas) {
   // The levels are chosen on an estimate made at rest, one component at a time (MeasureLevelErrors in
   // sim/model_compiler.cpp). Two checks away from rest, with the whole sea:

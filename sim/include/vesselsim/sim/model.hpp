@@ -169,6 +169,13 @@ struct Model {
   // The model's pressure force and moment against the exact evaluation, measured when compiled (RMS
   // of the difference over RMS of the exact one's fluctuation, on states around rest).
   WaveModelError wave_measured_error;
+  // The exact evaluation interpolates the head linearly between the mesh's vertices; on waves short
+  // for its facets it is itself off the Froude-Krylov wrench of the hull's surface. The same
+  // measurement against the evaluation on the hull subdivided wave_resolving_subdivisions times (0:
+  // the mesh is fine for the waves, and these equal wave_measured_error and zero), and the exact
+  // evaluation's own difference from it (the mesh's error).
+  int wave_resolving_subdivisions = 0;
+  WaveModelError wave_resolved_error, wave_mesh_error;
   // Stations mode: the force and moment errors the levels were chosen on (estimated on the hull at
   // rest, as fractions of the waves' own force and moment), and their tolerance.
   WaveModelError wave_estimated_error;
