@@ -44,8 +44,10 @@ std::shared_ptr<const sim::Model> ChopModel(double tp, int components, std::vect
 // short for the facets it is itself off the Froude-Krylov wrench of the hull's surface by about
 // sum a (k l)^2 / 8 (l the edge). The resolved evaluation is the same on the hull subdivided three
 // times (hydro::Subdivided: the same facets, each in 64, edges an eighth), where that error is 1/64th.
-// Tp 1 s chop, 100 states: the exact evaluation on the default mesh is 1.36 % / 1.92 % (force /
-// moment) off once-subdivided, 1.66 % / 2.31 % twice and 1.75 % / 2.43 % three times.
+// Tp 1 s chop, on 100 states of a run (a probe, each error over the waves' own part of the wrench):
+// the exact evaluation on the default mesh is 1.36 % / 1.92 % (force / moment) off once-subdivided,
+// 1.66 % / 2.31 % twice and 1.75 % / 2.43 % three times; converging as the edge squared, three leave
+// about 0.03 % of it.
 constexpr int kResolvingSubdivisions = 3;
 
 struct ChopErrors {

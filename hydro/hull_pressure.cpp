@@ -326,8 +326,9 @@ HullPressureIntegrator::DetailLevel HullPressureIntegrator::PlaceStations(int st
   return level;
 }
 
-// Radii for the fallbacks' estimates: area-weighted means over the groups, so that one large flat panel
-// (a deck, usually dry) does not stand for the whole hull.
+// Radii for the fallbacks' estimates: area-weighted means over the clusters a crest can reach, each
+// box's depth bounded by its half sizes along the world's down axis (the test of EdgeLength and
+// OutOfReach), so that a large flat panel above the crests (a deck) does not stand for the hull.
 HullPressureIntegrator::Radii HullPressureIntegrator::RadiiWithinReach(const Pose& pose, double reach) const {
   const DetailLevel& first = levels_.front();
   const Mat3 extent = pose.R_NB.cwiseAbs();  // a box's half sizes to its half heights in the world

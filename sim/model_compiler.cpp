@@ -167,10 +167,11 @@ constexpr int kWaveErrorStates = 16;
 // The exact evaluation is the mesh's linear interpolation of the head between vertices, off the
 // surface's own Froude-Krylov wrench by about (k l)^2 / 8 (l the edge of the facets a crest can reach,
 // k the sea's shortest wave): the resolved evaluation subdivides the hull (hydro::Subdivided, the same
-// facets) until that is at most 1 %, up to three times and 400,000 triangles. The default SWATH: none
-// at Tp 3 s, three at Tp 1 s (bench/chop_bench.cpp: there the exact evaluation is 1.7 % / 2.8 % off
-// the hull subdivided three times, and 1.6 % / 2.3 % off it twice on 100 other states, so three
-// leave about a tenth of its error).
+// facets) until that is at most 1 %, up to three times and 400,000 triangles (a finer mesh is left as
+// it is, its own error unmeasured). The default SWATH: none at Tp 3 s, three at Tp 1 s. There, on 100
+// states of a run, the exact evaluation is 1.36 % / 1.92 % (force / moment) off the hull subdivided
+// once, 1.66 % / 2.31 % twice and 1.75 % / 2.43 % three times: converging as the edge squared, the
+// three leave about 0.03 % of it unmeasured.
 int ResolvingSubdivisions(const Model& m, const hydro::LinearWaveField& sea) {
   double k_max = 0;
   for (const auto& c : sea.components()) k_max = std::max(k_max, c.k);

@@ -202,7 +202,7 @@ TEST(RunCommand, TheSummarySaysWhichWaveModelTheRunUsedAndHowFarOffItIs) {
   for (const char* key : {"force", "moment"}) {
     const std::string resolved = std::string("resolved_") + key + "_error", mesh = std::string("mesh_") + key + "_error";
     EXPECT_GT(w.at(resolved).get<double>(), 0.0) << key;
-    EXPECT_LT(w.at(resolved).get<double>(), 0.1) << key;
+    EXPECT_LT(w.at(resolved).get<double>(), 0.03) << key;  // 1.5 x the 2 %, as the compiler's tests
     EXPECT_GT(w.at(mesh).get<double>(), 0.0) << key;
     EXPECT_LT(w.at(mesh).get<double>(), 0.5 * w.at(std::string(key) + "_error").get<double>()) << key;
   }

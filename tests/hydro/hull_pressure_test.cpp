@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "vesselsim/hydro/hull_pressure.hpp"
@@ -268,7 +269,11 @@ TEST(HullPressure, TheEstimatesRadiiCountOnlyWhatACrestCanReach) {
   EXPECT_EQ(lifted.group, 0.0);
   EXPECT_LT(afloat.cluster, 0.8 * hull.ClusterRadius());
   EXPECT_GT(afloat.cluster, 0.0);
+  EXPECT_EQ(lifted.station, 0.0);
   EXPECT_DOUBLE_EQ(at(0, INFINITY).cluster, hull.ClusterRadius());
+  // Heeled 90 degrees the deck stands on edge and its half width reaches down past the waterline: its
+  // clusters count again and the radius grows back.
+  EXPECT_GT(hull.RadiiWithinReach(MakePose(0, std::numbers::pi / 2, 0), 0.1).cluster, afloat.cluster);
 }
 
 TEST(HullPressure, ExactEvaluationConvergesOnTheSubdividedHullToGaussAsTheEdgeSquared) {

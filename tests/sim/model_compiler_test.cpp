@@ -150,8 +150,9 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
   EXPECT_EQ(short_chop->wave_method, "clusters");
   EXPECT_EQ(static_cast<std::size_t>(short_chop->wave_points), short_chop->pressure->ClusterCount());
   // The clusters' estimate takes the radii of the part a crest can reach (0.030 m, where the whole
-  // hull's, half of it dry deck, is 0.142 m): within tolerance, so they serve before the vertices, which
-  // are slower (0.0045 m of head against 0.0050 m). Over the whole hull it read 0.0166 m.
+  // hull's, half of it dry deck, is 0.142 m): the clusters' estimate is within tolerance (0.0045 m of
+  // head against 0.0050 m), so they serve before the vertices, which are slower. Over the whole hull it
+  // read 0.0166 m.
   EXPECT_LE(short_chop->wave_model_error_m, short_chop->wave_model_tolerance_m);
   EXPECT_GT(short_chop->wave_model_error_m, 0.5 * short_chop->wave_model_tolerance_m);
   for (const auto& w : short_chop->warnings) EXPECT_EQ(w.find("above the tolerance"), std::string::npos) << w;

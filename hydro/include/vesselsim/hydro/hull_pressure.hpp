@@ -41,11 +41,11 @@
 //   the stations that moved to a new point or entered a new interval (one in ten at Tp 1.5 s, bench/
 //   chop_bench.cpp), and its result still depends on the pose and the time alone.
 //   Seas too short even for one station per group, two fallbacks (sim/ ChooseFallback): the field
-//   linearised about every cluster's centre, sum a (k r)^2 / 2 (r the cluster radius), where that is
-//   within tolerance or the mesh is coarse for the waves; else the components summed exactly at every
-//   vertex of every cluster a crest can reach (by SIMD, LinearWaveField::Heads), every such triangle
-//   clipped and integrated: the reference's own evaluation, whose only error is the mesh's linear
-//   interpolation of the head between vertices, sum a (k l)^2 / 8 (l the edge), and the slower.
+//   linearised about every cluster's centre, sum a (k r)^2 / 2 (r the radius of the clusters a crest
+//   can reach), where that is within tolerance or the mesh is coarse for the waves; else the components
+//   summed exactly at every vertex of every cluster a crest can reach (by SIMD, LinearWaveField::Heads),
+//   every such triangle clipped and integrated: the reference's own evaluation, whose only error is the
+//   mesh's linear interpolation of the head between vertices, sum a (k l)^2 / 8 (l the edge), but slower.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -160,8 +160,9 @@ struct Model {
   std::vector<scenario::MassItem> mass_items_V;
   std::vector<std::string> warnings;   // valid but doubtful input (a sea too steep for linear theory)
   // The wave model of the pressure integration (hull_pressure.hpp): "stations" (expansions about
-  // wave_stations points) or "vertices" (the components summed at each of wave_points hull vertices,
-  // those a crest can reach), and its estimated RMS error in pressure head against the exact field.
+  // wave_stations points), "clusters" (a first-order expansion about each of wave_points clusters) or
+  // "vertices" (the components summed at each of wave_points hull vertices, those a crest can reach),
+  // and its estimated RMS error in pressure head against the exact field.
   std::string wave_method = "stations";
   int wave_stations = 0, wave_points = 0;
   // Stations mode: its levels of detail, coarsest first, as (stations, components carried).
@@ -172,8 +173,8 @@ struct Model {
   // The exact evaluation interpolates the head linearly between the mesh's vertices; on waves short
   // for its facets it is itself off the Froude-Krylov wrench of the hull's surface. The same
   // measurement against the evaluation on the hull subdivided wave_resolving_subdivisions times (0:
-  // the mesh is fine for the waves, and these equal wave_measured_error and zero), and the exact
-  // evaluation's own difference from it (the mesh's error).
+  // the mesh is fine for the waves, or too large to subdivide, and these equal wave_measured_error and
+  // zero), and the exact evaluation's own difference from it (the mesh's error).
   int wave_resolving_subdivisions = 0;
   WaveModelError wave_resolved_error, wave_mesh_error;
   // Stations mode: the force and moment errors the levels were chosen on (estimated on the hull at
