@@ -164,21 +164,22 @@ NaturalPeriods EstimateNaturalPeriods(const Mat6& M, const hydro::HydrostaticRep
 // boat's own motion adds to, so its figures are smaller.
 constexpr int kWaveErrorStates = 16;
 
+// The sea's shortest wave's number [rad/m]: its last component's (they come in increasing k).
+double MaxWaveNumber(const hydro::LinearWaveField& sea) {
+  return sea.components().empty() ? 0.0 : sea.components().back().k;
+}
+
 // The exact evaluation is the mesh's linear interpolation of the head between vertices, off the
 // surface's own Froude-Krylov wrench by about (k l)^2 / 8 (l the edge of the facets a crest can reach,
 // k the sea's shortest wave): the resolved evaluation subdivides the hull (hydro::Subdivided, the same
 // facets) until that is at most 1 %, up to three times and 400,000 triangles (a finer mesh is left as
-// it is, its own error unmeasured). The default SWATH: none at Tp 3 s, three at Tp 1 s. There, on 100
-// states of a run, the exact evaluation is 1.36 % / 1.92 % (force / moment) off the hull subdivided
-// once, 1.66 % / 2.31 % twice and 1.75 % / 2.43 % three times: converging as the edge squared, the
-// three leave about 0.03 % of it unmeasured.
-int ResolvingSubdivisions(const Model& m, const hydro::LinearWaveField& sea) {
-  double k_max = 0;
-  for (const auto& c : sea.components()) k_max = std::max(k_max, c.k);
-  const double edge = hydro::HullPressureIntegrator(m.hull_B, hydro::HullPressureIntegrator::kPerVertex)
-                          .EdgeLength(m.equilibrium.pose, sea.MaxElevation());
+// it is, its own error unmeasured). The default SWATH: none at Tp 3 s, three at Tp 1 s, which leave
+// about 0.03 % of the exact evaluation's error there (bench/chop_bench.cpp). `on_mesh`: any
+// integrator of the hull, for its edges.
+int ResolvingSubdivisions(const Model& m, const hydro::HullPressureIntegrator& on_mesh, const hydro::LinearWaveField& sea) {
+  const double edge = on_mesh.EdgeLength(m.equilibrium.pose, sea.MaxElevation());
   int times = 0;
-  for (double kl = k_max * edge, triangles = 4.0 * static_cast<double>(m.hull_B.TriangleCount());
+  for (double kl = MaxWaveNumber(sea) * edge, triangles = 4.0 * static_cast<double>(m.hull_B.TriangleCount());
        times < 3 && kl * kl / 8 > 0.01 && triangles <= 4e5; kl /= 2, triangles *= 4) {
     ++times;
   }
@@ -196,10 +197,8 @@ std::vector<WaveErrorSample> SampleWaveStates(const Model& m, const hydro::Linea
                                               int subdivisions) {
   // The exact evaluation by the per-vertex mode: the reference's own sums, by SIMD (hull_pressure.hpp).
   const hydro::HullPressureIntegrator exact(m.hull_B, hydro::HullPressureIntegrator::kPerVertex);
-  const std::optional<hydro::HullPressureIntegrator> resolving =
-      subdivisions > 0 ? std::optional<hydro::HullPressureIntegrator>(std::in_place, hydro::Subdivided(m.hull_B, subdivisions),
-                                                                       hydro::HullPressureIntegrator::kPerVertex)
-                       : std::nullopt;
+  std::optional<hydro::HullPressureIntegrator> resolving;
+  if (subdivisions > 0) resolving.emplace(hydro::Subdivided(m.hull_B, subdivisions), hydro::HullPressureIntegrator::kPerVertex);
   std::mt19937_64 rng(20261222);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<WaveErrorSample> samples;
@@ -426,9 +425,7 @@ struct Reuse {
   double lattice = 0, interval = 0;  // [m], [s]; 0: none (a sea without components)
 };
 Reuse ReuseFor(const hydro::LinearWaveField& sea) {
-  double k_max = 0;
-  for (const auto& c : sea.components()) k_max = std::max(k_max, c.k);
-  const double w = sea.MeanCubicFrequency();
+  const double k_max = MaxWaveNumber(sea), w = sea.MeanCubicFrequency();
   return k_max > 0 && w > 0 ? Reuse{0.1 / k_max, 0.25 / w} : Reuse{};
 }
 
@@ -494,8 +491,9 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Pos
   // and over an interval of time, whose terms they add too (ReuseFor).
   const Reuse reuse = ReuseFor(sea);
   const double lattice_reach = hydro::HullPressureIntegrator::kReuseReachPerLattice * reuse.lattice;
-  const hydro::HullPressureIntegrator::Radii radii =
-      hydro::HullPressureIntegrator(hull, hydro::HullPressureIntegrator::kPerCluster).RadiiWithinReach(rest, reach);
+  // The groups and clusters, and so the radii and edges, are the same in every mode.
+  const hydro::HullPressureIntegrator shape(hull, hydro::HullPressureIntegrator::kPerCluster);
+  const hydro::HullPressureIntegrator::Radii radii = shape.RadiiWithinReach(rest, reach);
   const double group_radius = radii.group + lattice_reach;
   const auto deep_error = [&](double depth) {
     double sum = 0;
@@ -516,9 +514,11 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Pos
     return WaveModelChoice{per_cluster, "clusters", cluster_error, {}};
   };
   if (cluster_error <= tolerance) return clusters();
-  auto per_vertex = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerVertex);
-  const double vertex_error = hydro::RmsWaveModelError(sea.components(), 0.0, per_vertex->EdgeLength(rest, reach) / 2);
-  if (vertex_error <= 0.25 * tolerance) return {per_vertex, "vertices", vertex_error, {}};
+  const double vertex_error = hydro::RmsWaveModelError(sea.components(), 0.0, shape.EdgeLength(rest, reach) / 2);
+  if (vertex_error <= 0.25 * tolerance) {
+    return {std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerVertex), "vertices",
+            vertex_error, {}};
+  }
   return clusters();
 }
 
@@ -563,7 +563,7 @@ void ChooseWaveStations(Model& m, double ramp) {
     m.wave_estimated_error = choice.estimated;
     m.wave_wrench_tolerance = kWrenchTolerance;
   }
-  m.wave_resolving_subdivisions = ResolvingSubdivisions(m, *sea);
+  m.wave_resolving_subdivisions = ResolvingSubdivisions(m, *chosen, *sea);
   const WaveErrors measured = MeasureWaveError(*chosen, m, *sea, SampleWaveStates(m, *sea, ramp, m.wave_resolving_subdivisions));
   m.wave_measured_error = measured.exact;
   m.wave_resolved_error = measured.resolved;
@@ -578,9 +578,7 @@ void ChooseWaveStations(Model& m, double ramp) {
                          " %; refine the hull mesh for the waves' own force");
   }
   if (choice.error > m.wave_model_tolerance_m) {
-    double k_max = 0;
-    for (const auto& c : sea->components()) k_max = std::max(k_max, c.k);
-    m.warnings.push_back("the sea's shortest waves (" + scenario::FormatNumber(2 * base::kPi / k_max, 3) +
+    m.warnings.push_back("the sea's shortest waves (" + scenario::FormatNumber(2 * base::kPi / MaxWaveNumber(*sea), 3) +
                          " m) are short for the hull mesh: estimated RMS error " + scenario::FormatNumber(choice.error, 3) +
                          " m of pressure head, above the tolerance of " + scenario::FormatNumber(m.wave_model_tolerance_m, 3) +
                          " m (force and moment measured " + scenario::FormatNumber(100 * m.wave_measured_error.force, 2) +
