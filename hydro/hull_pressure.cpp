@@ -575,14 +575,28 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
   // (tests/experiments/rao_sweep_test.cpp), whose frequency domain damps absolute velocity, is pinned
   // to it (a finding left open: issue 13's note).
   if (per_cluster_) {
-    if (reuse_lattice_ > 0) scratch.reused_clusters.resize(clusters_.size() + groups_.size());
+    if (reuse_lattice_ > 0) {
+      scratch.reused_clusters.resize(clusters_.size() + groups_.size());
+      scratch.crests.resize(groups_.size());
+    }
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-      // Cheap cull before any wave model: the box cannot reach the highest crest.
+      // Cheap culls before any wave model: the box cannot reach the highest crest, or (with reuse,
+      // memoised) the highest crest near it. Over a reachable part of the default SWATH in Tp 1 s chop
+      // the first is 0.21 m, the second 0.07 m on average (bench/chop_bench.cpp).
       if (OutOfReach(groups_[g], pose, reach)) {
         ++stats.dry_groups;
         continue;
       }
-      IntegrateGroupPerCluster(g, pose, waves, t, reach, scratch, sum, stats);
+      // A crest near a group culls only what is above the mean level (the bound is at least 0): groups
+      // wholly below it (most of a SWATH's) are not bounded.
+      const bool above_mean_level = (pose.R_NB * groups_[g].centre + pose.p_NB_N).z() < groups_[g].half.norm();
+      const double crest =
+          reuse_lattice_ > 0 && above_mean_level ? CrestNear(g, pose, waves, t, scratch.crests[g]) : reach;
+      if (OutOfReach(groups_[g], pose, crest)) {
+        ++stats.dry_groups;
+        continue;
+      }
+      IntegrateGroupPerCluster(g, pose, waves, t, crest, scratch, sum, stats);
     }
     return;
   }
@@ -595,26 +609,44 @@ void HullPressureIntegrator::SetReuse(double lattice, double interval) {
                   "reuse takes a lattice and an interval, both positive, or neither");
   reuse_lattice_ = lattice;
   reuse_interval_ = interval;
-  reuse_per_lattice_ = lattice > 0 ? 1.0 / lattice : 0.0;
-  reuse_per_interval_ = interval > 0 ? 1.0 / interval : 0.0;
+  reuse_grid_ = lattice > 0 ? CellGrid(lattice, interval) : CellGrid();
+  crest_grid_ = lattice > 0 ? CellGrid(kCrestLatticePerReuse * lattice, kCrestIntervalPerReuse * interval) : CellGrid();
 }
 
-HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at, double t) const {
+HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at, double t, const CellGrid& grid) {
   ReuseCell c;
-  // Nearest by floor(x + 0.5) in two instructions, not libm's llround call, and by products, not
-  // divisions (four a station and a cluster every step); |x| < 2^63 for any lattice and interval the
-  // compiler sets.
+  // Nearest by floor(x + 0.5) in two instructions, not libm's llround call; |x| < 2^63 for any
+  // lattice and interval the compiler sets.
   const auto nearest = [](double x) {
     const double y = x + 0.5;
     const auto i = static_cast<std::int64_t>(y);
     return i - static_cast<std::int64_t>(y < static_cast<double>(i));
   };
-  c.index = {nearest(at.x() * reuse_per_lattice_), nearest(at.y() * reuse_per_lattice_),
-             nearest(at.z() * reuse_per_lattice_), nearest(t * reuse_per_interval_)};
-  c.point = reuse_lattice_ * Vec3(static_cast<double>(c.index[0]), static_cast<double>(c.index[1]),
-                                  static_cast<double>(c.index[2]));
-  c.t0 = reuse_interval_ * static_cast<double>(c.index[3]);
+  c.index = {nearest(at.x() * grid.per_lattice), nearest(at.y() * grid.per_lattice),
+             nearest(at.z() * grid.per_lattice), nearest(t * grid.per_interval)};
+  c.point = grid.lattice * Vec3(static_cast<double>(c.index[0]), static_cast<double>(c.index[1]),
+                                static_cast<double>(c.index[2]));
+  c.t0 = grid.interval * static_cast<double>(c.index[3]);
   return c;
+}
+
+double HullPressureIntegrator::CrestNear(std::size_t group, const Pose& pose, const WaveField& waves, double t,
+                                         Scratch::Crest& crest) const {
+  const Cluster& g = groups_[group];
+  const double lattice = crest_grid_.lattice, interval = crest_grid_.interval;
+  const ReuseCell cell = CellOf(pose.R_NB * g.centre + pose.p_NB_N, t, crest_grid_);
+  if (crest.cell == cell.index && crest.field == waves.Id() && crest.lattice == lattice &&
+      crest.interval == interval) {
+    return crest.height;
+  }
+  // The box is within |half| of its centre, the centre within half a cell's diagonal of the cell's point.
+  crest.height = waves.MaxElevationNear(cell.point.x(), cell.point.y(), cell.t0,
+                                        g.half.norm() + kReuseReachPerLattice * lattice, 0.5 * interval);
+  crest.field = waves.Id();
+  crest.lattice = lattice;
+  crest.interval = interval;
+  crest.cell = cell.index;
+  return crest.height;
 }
 
 template <class ExpandInTime>

@@ -303,4 +303,9 @@ void LinearWaveField::Heads(const double* x, const double* y, const double* z, s
   }
 }
 
+double LinearWaveField::MaxElevationNear(double x, double y, double t, double radius, double half_interval) const {
+  // The ramp is within [0, 1]: it scales a positive bound down and a negative one up to at most 0.
+  return std::clamp(detail::ElevationBound(table_.View(), x, y, t, radius, half_interval), 0.0, max_elevation_);
+}
+
 }  // namespace vesselsim::hydro

@@ -83,6 +83,11 @@ void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, 
   SumHeadsWith<double, ScalarMath>(c, x, y, z, n, t, zeta, q);
 }
 
+double ElevationBoundScalar(const ComponentArrays& c, double x, double y, double t, double radius,
+                           double half_interval) {
+  return ElevationBoundWith<double, ScalarMath>(c, x, y, t, radius, half_interval);
+}
+
 #ifndef VESSELSIM_HAVE_AVX2_WAVE_SUMS
 bool HaveSimdWaveSums() { return false; }
 WaveSums SumComponentsAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
@@ -100,6 +105,10 @@ WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, d
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                   double t, double* zeta, double* q) {
   SumHeadsScalar(c, x, y, z, n, t, zeta, q);
+}
+double ElevationBoundAvx2(const ComponentArrays& c, double x, double y, double t, double radius,
+                         double half_interval) {
+  return ElevationBoundScalar(c, x, y, t, radius, half_interval);
 }
 #else
 bool HaveSimdWaveSums() {
@@ -131,6 +140,11 @@ void SumHeads(const ComponentArrays& c, const double* x, const double* y, const 
   } else {
     SumHeadsScalar(c, x, y, z, n, t, zeta, q);
   }
+}
+
+double ElevationBound(const ComponentArrays& c, double x, double y, double t, double radius, double half_interval) {
+  return HaveSimdWaveSums() ? ElevationBoundAvx2(c, x, y, t, radius, half_interval)
+                            : ElevationBoundScalar(c, x, y, t, radius, half_interval);
 }
 
 }  // namespace vesselsim::hydro::detail

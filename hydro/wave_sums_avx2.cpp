@@ -63,4 +63,9 @@ void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, co
   SumHeadsWith<__m256d, Avx2Math>(c, x, y, z, n, t, zeta, q);
 }
 
+double ElevationBoundAvx2(const ComponentArrays& c, double x, double y, double t, double radius,
+                         double half_interval) {
+  return ElevationBoundWith<__m256d, Avx2Math>(c, x, y, t, radius, half_interval);
+}
+
 }  // namespace vesselsim::hydro::detail

@@ -196,3 +196,29 @@ void SumHeadsWith(const ComponentArrays& c, const double* x, const double* y, co
     q[j] = M::Sum(qs);
   }
 }
+
+// An upper bound of the elevation over the disc of `radius` about (x, y) and the times within
+// `half_interval` of t: over it each component's phase stays within d = k radius + w half_interval of
+// theta (|dtheta| <= k |dx| + w |dt|), where cos is at most 1 if the range holds a multiple of 2 pi
+// (cos theta >= cos d, d < pi) and else cos(|theta| - d) = cos theta cos d + |sin theta| sin d, at its
+// nearer end (theta reduced into [-pi, pi]).
+template <class V, class M>
+double ElevationBoundWith(const ComponentArrays& c, double x, double y, double t, double radius,
+                          double half_interval) {
+  const V X = M::Broadcast(x), Y = M::Broadcast(y), T = M::Broadcast(t);
+  const V R = M::Broadcast(radius), H = M::Broadcast(half_interval);
+  const V zero = M::Broadcast(0.0), pi = M::Broadcast(3.141592653589793);
+  V s = zero;
+  for (std::size_t i = 0; i < c.size; i += M::kWidth) {
+    const V k = M::Load(c.k + i);
+    V si, co, sd, cd;
+    M::SinCos(Phase<V, M>(c, i, k, M::Load(c.cb + i), M::Load(c.sb + i), X, Y, T), &si, &co);
+    const V d = k * R + M::Load(c.omega + i) * H;
+    M::SinCos(d < pi ? d : pi, &sd, &cd);
+    // a cos(theta) = |a| cos(theta + pi) for a < 0: the same with a cos(theta) and |a| |sin(theta)|.
+    const V a = M::Load(c.a + i), ac = a * co;
+    const V aa = a < zero ? -a : a, aa_si = aa * (si < zero ? -si : si);
+    s += ac >= aa * cd ? aa : ac * cd + aa_si * sd;
+  }
+  return M::Sum(s);
+}

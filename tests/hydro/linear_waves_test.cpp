@@ -61,6 +61,38 @@ SeaSpec BenchmarkSea(std::uint64_t seed) {
   return s;
 }
 
+// The benchmark sea's spectrum and spreading as Hs 0.1 m river chop of peak period tp [s].
+SeaSpec RiverChop(double tp) {
+  SeaSpec s = BenchmarkSea(4);
+  s.hs = 0.1;
+  s.tp = tp;
+  return s;
+}
+
+// Two pontoons and four struts of 0.11 m pipe in the SWATH's proportions, the struts' tops at NED z =
+// `strut_top` [m] in `strut_rings` rings of facets.
+TriangleMesh TwinHull(double strut_top = -0.2, int strut_rings = 7) {
+  TriangleMesh hull;
+  for (double y : {-0.4, 0.4}) {
+    hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
+    for (double x : {-0.42, 0.42}) {
+      hull.Append(MakeCylinder(Vec3(x, y, 0.145), Vec3(x, y, strut_top), 0.055, 24, strut_rings));
+    }
+  }
+  return hull;
+}
+
+// The highest wave number [rad/m] and frequency [rad/s] of a sea's components: the compiler's reuse
+// lattice and interval are fractions of their periods.
+std::pair<double, double> HighestWaveNumberAndFrequency(const LinearWaveField& sea) {
+  double k_max = 0, w_max = 0;
+  for (const auto& c : sea.components()) {
+    k_max = std::max(k_max, c.k);
+    w_max = std::max(w_max, c.omega);
+  }
+  return {k_max, w_max};
+}
+
 // (sum a w^3 / sum a)^(1/3): a regular wave's own frequency; for a = (1, 2) m at w = (1, 2) rad/s,
 // (1 + 16) / 3 under the cube root; none without components.
 TEST(LinearWaves, MeanCubicFrequencyWeighsTheComponentsByAmplitude) {
@@ -280,6 +312,115 @@ TEST(LinearWaves, RampStartsTheSeaSmoothly) {
   EXPECT_EQ(sea.Elevation(0.0, 0.0, 0.0), 0.0);
 }
 
+// MaxElevationNear: a component's phase over a disc of radius R about a point and the times within H
+// of t spans theta +- (k R + w H) exactly (the disc's diameter along the direction of travel), so for
+// one component the bound is the surface's own maximum there, or 0 where that is below the mean level
+// (sampled on that diameter, within the sampling's (d theta)^2 / 2); for a sea it is above every
+// sample and is 0 at least. Over a 0.1 m disc and 0.04 s in Tp 1 s chop it is 0.12 m on average,
+// against MaxElevation's 0.21 m (the sum of the amplitudes): what lets the per-cluster mode leave the
+// hull parts above the crests near them.
+TEST(LinearWaves, MaxElevationNearBoundsTheSurfaceAndIsItsMaximumForOneComponent) {
+  const double radius = 0.1, half = 0.02;
+  for (const double a : {0.05, -0.03}) {
+    const double k = 4.0, w = std::sqrt(k * kG), b = 0.3;
+    const LinearWaveField one({WaveComponent{a, w, k, b, 0.7}}, INFINITY, 0.0);
+    for (const double t : {0.0, 0.11, 0.4, 1.3}) {
+      const double x = 0.2, y = -0.1;
+      double sampled = -1;
+      for (int i = -200; i <= 200; ++i) {
+        for (int j = -20; j <= 20; ++j) {
+          const double s = radius * i / 200.0;
+          sampled = std::max(sampled, one.Elevation(x + s * std::cos(b), y + s * std::sin(b), t + half * j / 20.0));
+        }
+      }
+      const double bound = one.MaxElevationNear(x, y, t, radius, half);
+      EXPECT_GE(bound, sampled - 1e-15) << a << " " << t;
+      EXPECT_NEAR(bound, std::max(0.0, sampled), 2e-5 * std::abs(a)) << a << " " << t;
+    }
+  }
+  SeaSpec chop = BenchmarkSea(7);
+  chop.hs = 0.1;
+  chop.tp = 1.0;
+  const LinearWaveField sea(DrawSea(chop, INFINITY, kG), INFINITY, 0.0);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double mean_bound = 0;
+  for (int centre = 0; centre < 20; ++centre) {
+    const double x = 3 * unit(rng), y = 3 * unit(rng), t = 50 + 20 * unit(rng);
+    const double bound = sea.MaxElevationNear(x, y, t, radius, half);
+    EXPECT_LE(bound, sea.MaxElevation());
+    EXPECT_NEAR(sea.MaxElevationNear(x, y, t, 0.0, 0.0), std::max(0.0, sea.Elevation(x, y, t)), 1e-12);
+    for (int sample = 0; sample < 2000; ++sample) {
+      double dx, dy;
+      do {
+        dx = unit(rng);
+        dy = unit(rng);
+      } while (dx * dx + dy * dy > 1);
+      EXPECT_LE(sea.Elevation(x + radius * dx, y + radius * dy, t + half * unit(rng)), bound) << centre;
+    }
+    mean_bound += bound / 20;
+  }
+  EXPECT_LT(mean_bound, 0.65 * sea.MaxElevation());
+  if (std::getenv("VESSELSIM_PRINT_TABLES")) {
+    std::printf("crest near a 0.1 m disc over 0.04 s, Tp 1 s chop: mean %.4f m, sum of amplitudes %.4f m\n", mean_bound,
+                sea.MaxElevation());
+  }
+}
+
+// A field that forwards everything to another but leaves MaxElevationNear at its default (the
+// highest crest anywhere): the per-cluster mode without its local cull.
+class WithoutLocalCrests final : public WaveField {
+ public:
+  explicit WithoutLocalCrests(const WaveField& f) : f_(f) {}
+  double Elevation(double x, double y, double t) const override { return f_.Elevation(x, y, t); }
+  double DynamicHead(const Vec3& p, double t) const override { return f_.DynamicHead(p, t); }
+  Vec3 Velocity(const Vec3& p, double t) const override { return f_.Velocity(p, t); }
+  WaveExpansion Expand(const Vec3& p, double t) const override { return f_.Expand(p, t); }
+  WaveExpansion ExpandToFirstOrder(const Vec3& p, double t) const override { return f_.ExpandToFirstOrder(p, t); }
+  bool ExpandToFirstOrderInTime(const Vec3& p, double t0, WaveExpansionInTime* e) const override {
+    return f_.ExpandToFirstOrderInTime(p, t0, e);
+  }
+  double Ramp(double t) const override { return f_.Ramp(t); }
+  double MaxElevation() const override { return f_.MaxElevation(); }
+
+ private:
+  const WaveField& f_;
+};
+
+TEST(FroudeKrylov, CrestsNearTheHullCullOnlyWhatTheyCannotReach) {
+  // The twin hull with struts standing 0.35 m out of Tp 1 s chop (Hs 0.1 m, 64 components: the sum of
+  // the amplitudes is 0.2 m) in the per-cluster mode with reuse, drifting and rocking for 0.5 s: with
+  // the crests near each group bounded, the upper struts are left without an expansion, and every
+  // wrench is the one the highest crest anywhere gives (what is culled is dry), to round-off.
+  const TriangleMesh hull = TwinHull(-0.35, 12);
+  const SeaSpec chop = RiverChop(1.0);
+  const LinearWaveField sea(DrawSea(chop, 20.0, kG), 20.0, 0.0);
+  const WithoutLocalCrests anywhere(sea);
+  const auto [k_max, w_max] = HighestWaveNumberAndFrequency(sea);
+  HullPressureIntegrator integrator(hull, HullPressureIntegrator::kPerCluster);
+  integrator.SetReuse(0.1 / k_max, 0.25 / w_max);
+  HullPressureIntegrator::Scratch near_scratch, anywhere_scratch;
+  std::size_t near_expansions = 0, anywhere_expansions = 0;
+  for (int i = 0; i < 250; ++i) {
+    const double t = 20 + 0.002 * i;
+    const Pose pose{RotationFromEuler(0.05 * std::sin(3 * t), 0.03 * std::cos(4 * t), 0.2 + 0.1 * t),
+                    Vec3(0.1 * t, 0.02 * std::sin(2 * t), -0.02 + 0.02 * std::sin(5 * t))};
+    PressureStats near_stats, anywhere_stats;
+    const Wrench near = integrator.PressureWrench(pose, 1000 * kG, sea, t, &near_stats, &near_scratch);
+    const Wrench far = integrator.PressureWrench(pose, 1000 * kG, anywhere, t, &anywhere_stats, &anywhere_scratch);
+    const double scale = far.force_B.norm();
+    EXPECT_NEAR((near.force_B - far.force_B).norm(), 0.0, 1e-12 * scale) << t;
+    EXPECT_NEAR((near.torque_B - far.torque_B).norm(), 0.0, 1e-12 * scale) << t;
+    near_expansions += near_stats.wave_expansions;
+    anywhere_expansions += anywhere_stats.wave_expansions;
+  }
+  EXPECT_LT(10 * near_expansions, 9 * anywhere_expansions);
+  if (std::getenv("VESSELSIM_PRINT_TABLES")) {
+    std::printf("crests near the hull: %zu expansions, highest crest anywhere: %zu\n", near_expansions,
+                anywhere_expansions);
+  }
+}
+
 TEST(FroudeKrylov, SmallSubmergedBodyFeelsTheLinearClosedForm) {
   // A 0.1 m cube at 1 m depth in a regular deep-water wave (a = 0.05 m, T = 2 s, kL = 0.1): by the
   // divergence theorem F = -rho g V grad(z + q), so the dynamic heave force is
@@ -306,11 +447,7 @@ TEST(FroudeKrylov, StationModelStaysWithinItsErrorBoundOnTheSwathHull) {
   // in the benchmark sea. The Taylor bound (MaxWaveModelError) adds every component's remainder in
   // phase and is far above what happens; what the model must meet is the measured difference: under
   // 5 % of the mean wave force at every sampled instant and 2 % on average (1.3 % measured).
-  TriangleMesh hull;
-  for (double y : {-0.4, 0.4}) {
-    hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
-    for (double x : {-0.42, 0.42}) hull.Append(MakeCylinder(Vec3(x, y, 0.145), Vec3(x, y, -0.2), 0.055, 24, 7));
-  }
+  const TriangleMesh hull = TwinHull();
   const HullPressureIntegrator integrator(hull);
   const LinearWaveField sea(DrawSea(BenchmarkSea(4), INFINITY, kG), INFINITY, 0.0);
   const double bound = MaxWaveModelError(sea.components(), integrator.StationRadius(), integrator.GroupRadius());
@@ -351,20 +488,10 @@ TEST(FroudeKrylov, ReusedExpansionsArePureAndKeepTheModelsAccuracy) {
   // - the reuse moves the force by a small part of the model's own error against the reference
   //   evaluation at every vertex (each expansion's point is then at most 0.087 rad of the shortest
   //   wave from where it is used, and its time 0.125 rad of w).
-  TriangleMesh hull;
-  for (double y : {-0.4, 0.4}) {
-    hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
-    for (double x : {-0.42, 0.42}) hull.Append(MakeCylinder(Vec3(x, y, 0.145), Vec3(x, y, -0.2), 0.055, 24, 7));
-  }
-  SeaSpec chop = BenchmarkSea(4);
-  chop.hs = 0.1;
-  chop.tp = 1.5;
+  const TriangleMesh hull = TwinHull();
+  const SeaSpec chop = RiverChop(1.5);
   const LinearWaveField sea(DrawSea(chop, 20.0, kG), 20.0, 0.0);
-  double k_max = 0, w_max = 0;
-  for (const auto& c : sea.components()) {
-    k_max = std::max(k_max, c.k);
-    w_max = std::max(w_max, c.omega);
-  }
+  const auto [k_max, w_max] = HighestWaveNumberAndFrequency(sea);
   const double rho_g = 1000 * kG;
   for (int mode : {24, HullPressureIntegrator::kPerCluster}) {
     const HullPressureIntegrator plain(hull, mode);
@@ -417,15 +544,9 @@ TEST(FroudeKrylov, PerVertexModeIsTheReferenceEvaluationInRiverChop) {
   // Tp 1 s chop (wavelengths 0.2 to 1.6 m) on the twin hull is too short for expansions; per-vertex mode
   // sums the components (by SIMD) at the very vertices the reference does, so the two agree to round-off
   // at any pose, and a hull lifted clear of any crest evaluates nothing.
-  TriangleMesh hull;
-  for (double y : {-0.4, 0.4}) {
-    hull.Append(MakeCylinder(Vec3(-0.5, y, 0.2), Vec3(0.5, y, 0.2), 0.055, 32, 20));
-    for (double x : {-0.42, 0.42}) hull.Append(MakeCylinder(Vec3(x, y, 0.145), Vec3(x, y, -0.2), 0.055, 24, 7));
-  }
+  const TriangleMesh hull = TwinHull();
   const HullPressureIntegrator integrator(hull, HullPressureIntegrator::kPerVertex);
-  SeaSpec chop = BenchmarkSea(4);
-  chop.hs = 0.1;
-  chop.tp = 1.0;
+  const SeaSpec chop = RiverChop(1.0);
   const LinearWaveField sea(DrawSea(chop, 2.0, kG), 2.0, 0.0);
   const double rho_g = 1000 * kG;
   HullPressureIntegrator::Scratch scratch;

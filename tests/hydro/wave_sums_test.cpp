@@ -84,6 +84,28 @@ TEST(WaveSums, SimdKernelEqualsTheScalarOneToRoundOff) {
   }
 }
 
+TEST(WaveSums, SimdElevationBoundEqualsTheScalarOneToRoundOff) {
+  if (!detail::HaveSimdWaveSums()) GTEST_SKIP() << "this CPU or build has no AVX2+FMA wave kernel";
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> where(-2.0, 2.0);
+  for (int n : {1, 5, 64, 257}) {
+    const auto components = DrawSea(Chop(n), INFINITY, 9.81);
+    const detail::ComponentTable table = Table(components, INFINITY);
+    double amplitudes = 0;
+    for (const auto& c : components) amplitudes += c.amplitude;
+    for (int trial = 0; trial < 5; ++trial) {
+      const double x = where(rng), y = where(rng), t = 100 * (where(rng) + 2);
+      // From a point (radius 0) to past every component's half wavelength (radius 2 m). The phases at
+      // t of hundreds of seconds round to 1e-13 rad, as in the other kernels.
+      for (double radius : {0.0, 0.05, 2.0}) {
+        EXPECT_NEAR(detail::ElevationBoundAvx2(table.View(), x, y, t, radius, 0.01),
+                    detail::ElevationBoundScalar(table.View(), x, y, t, radius, 0.01), 1e-12 * amplitudes)
+            << n << " " << radius;
+      }
+    }
+  }
+}
+
 TEST(WaveSums, TimeRatesAreTheSumsDerivativesInTime) {
   // SumComponentsInTime: its sums are SumComponents', its rates their time derivatives (central
   // differences, off by (w h)^2 / 6 of a rate's terms), its second rates of zeta and q their second

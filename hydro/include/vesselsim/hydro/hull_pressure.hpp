@@ -46,6 +46,9 @@
 //   summed exactly at every vertex of every cluster a crest can reach (by SIMD, LinearWaveField::Heads),
 //   every such triangle clipped and integrated: the reference's own evaluation, whose only error is the
 //   mesh's linear interpolation of the head between vertices, sum a (k l)^2 / 8 (l the edge), but slower.
+//   Both skip what lies above the highest crest (MaxElevation, the sum of the amplitudes); with reuse
+//   the per-cluster mode also skips what lies above the crests near each group (MaxElevationNear over
+//   the group and a cell of space and time, CrestNear), far lower in a sea of many components.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -141,6 +144,15 @@ class HullPressureIntegrator {
     };
     std::vector<Reused> reused;
     std::vector<Reused> reused_clusters;  // per-cluster mode: per cluster, then per group
+    // Per-cluster mode with reuse: per group, the highest crest near it (WaveField::MaxElevationNear)
+    // over the cell of the crest lattice and interval its centre and time fall in, and that key.
+    struct Crest {
+      std::uint64_t field = 0;  // WaveField::Id, 0: none
+      double lattice = 0, interval = 0;
+      std::array<std::int64_t, 4> cell{};
+      double height = 0;  // [m] above the mean level
+    };
+    std::vector<Crest> crests;
     // Per-vertex mode: the clusters a crest can reach, each vertex's slot in the point arrays (-1: not
     // needed this step; left all -1 after each call), the points in NED and the field there.
     std::vector<std::size_t> reached;
@@ -363,14 +375,30 @@ class HullPressureIntegrator {
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
   double deep_group_depth_ = 1e300;
   double reuse_lattice_ = 0, reuse_interval_ = 0;
-  double reuse_per_lattice_ = 0, reuse_per_interval_ = 0;  // their inverses, for CellOf
   // Reuse: the lattice point nearest a NED point and the middle of the interval of a time.
   struct ReuseCell {
     std::array<std::int64_t, 4> index;
     Vec3 point;  // [m] NED
     double t0;   // [s]
   };
-  ReuseCell CellOf(const Vec3& at, double t) const;
+  // A lattice and an interval with their inverses (CellOf multiplies: four a station and a cluster
+  // every step).
+  struct CellGrid {
+    double lattice = 0, interval = 0, per_lattice = 0, per_interval = 0;
+    CellGrid() = default;
+    CellGrid(double l, double i) : lattice(l), interval(i), per_lattice(1.0 / l), per_interval(1.0 / i) {}
+  };
+  CellGrid reuse_grid_, crest_grid_;
+  ReuseCell CellOf(const Vec3& at, double t) const { return CellOf(at, t, reuse_grid_); }
+  static ReuseCell CellOf(const Vec3& at, double t, const CellGrid& grid);
+  // Per-cluster mode: the crests near a group are bounded over cells this many times the reuse's
+  // lattice and interval, so that a group's bound is recomputed every few tens of steps (bench/
+  // chop_bench.cpp) and is tight where it counts, on the peak's waves.
+  static constexpr double kCrestLatticePerReuse = 4, kCrestIntervalPerReuse = 2;
+  // The highest crest that can reach `group` in `pose` at t: MaxElevationNear over the group's radius
+  // and its crest cell, memoised per cell in `crest` (a pure function of the cell, like Recall's).
+  double CrestNear(std::size_t group, const Pose& pose, const WaveField& waves, double t,
+                   Scratch::Crest& crest) const;
   // Whether `reused` holds the expansion of `waves` for (cell, band), computing it by `expand(&e)` if
   // not: false for a field without time rates.
   template <class ExpandInTime>

@@ -74,6 +74,7 @@ class LinearWaveField final : public WaveField {
   void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
              double* q) const override;
   double MaxElevation() const override { return max_elevation_; }
+  double MaxElevationNear(double x, double y, double t, double radius, double half_interval) const override;
 
   // In order of increasing wave number (the constructor sorts them): the order of ComponentBand.
   const std::vector<WaveComponent>& components() const { return components_; }

@@ -120,6 +120,15 @@ class WaveField {
   // An upper bound of |zeta| over all x, y, t: lets the pressure integration skip hull parts that
   // cannot be reached by the water.
   virtual double MaxElevation() const = 0;
+  // An upper bound of zeta anywhere within horizontal distance `radius` [m] of NED (x, y) at any time
+  // within `half_interval` [s] of t, at most MaxElevation() and at least 0: lets the pressure
+  // integration skip the hull parts above the crests near them, not only above the highest crest
+  // anywhere (a sea of many components reaches nowhere near the sum of their amplitudes). By default
+  // MaxElevation().
+  virtual double MaxElevationNear(double /*x*/, double /*y*/, double /*t*/, double /*radius*/,
+                                  double /*half_interval*/) const {
+    return MaxElevation();
+  }
   // True only for the plane zeta = 0: then the pressure is rho g z, linear in position, and whole
   // submerged parts of the hull integrate in closed form without any wave model.
   virtual bool IsCalm() const { return false; }

@@ -82,6 +82,10 @@ WaveGradientsInTime SumGradientsInTime(const ComponentArrays& c, double x, doubl
 // ramp: what the hull pressure needs at every vertex in seas too short for expansions.
 void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,
               double* zeta, double* q);
+// An upper bound of the elevation (without the ramp) anywhere within horizontal distance `radius` of
+// (x, y) at any time within `half_interval` of t: per component the most a cos(theta) reaches over the
+// range of phase there.
+double ElevationBound(const ComponentArrays& c, double x, double y, double t, double radius, double half_interval);
 // The two builds of the kernels, for tests that hold them against each other.
 bool HaveSimdWaveSums();  // the CPU and the build have the AVX2 kernels
 WaveSums SumComponentsScalar(const ComponentArrays& c, double x, double y, double z, double t);
@@ -96,5 +100,10 @@ void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, 
                     double t, double* zeta, double* q);
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                   double t, double* zeta, double* q);
+
+double ElevationBoundScalar(const ComponentArrays& c, double x, double y, double t, double radius,
+                           double half_interval);
+double ElevationBoundAvx2(const ComponentArrays& c, double x, double y, double t, double radius,
+                         double half_interval);
 
 }  // namespace vesselsim::hydro::detail
