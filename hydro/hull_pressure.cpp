@@ -581,8 +581,9 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
     }
     for (std::size_t g = 0; g < groups_.size(); ++g) {
       // Cheap culls before any wave model: the box cannot reach the highest crest, or (with reuse,
-      // memoised) the highest crest near it. Over a reachable part of the default SWATH in Tp 1 s chop
-      // the first is 0.21 m, the second 0.07 m on average (bench/chop_bench.cpp).
+      // memoised) the highest crest near it. In Tp 1 s chop of Hs 0.1 m the first is 0.21 m, the second
+      // 0.12 m on average over a 0.1 m disc and 0.04 s (tests/hydro/linear_waves_test.cpp): a fifth of
+      // the default SWATH's expansions a step are left out.
       if (OutOfReach(groups_[g], pose, reach)) {
         ++stats.dry_groups;
         continue;
