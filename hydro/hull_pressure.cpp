@@ -614,7 +614,9 @@ void HullPressureIntegrator::SetReuse(double lattice, double interval) {
   crest_grid_ = lattice > 0 ? CellGrid(kCrestLatticePerReuse * lattice, kCrestIntervalPerReuse * interval) : CellGrid();
 }
 
-HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at, double t, const CellGrid& grid) {
+// Inline: per station and per cluster every step (bench/chop_bench.cpp: 6 % of a Tp 1 s step out of line).
+[[gnu::always_inline]] inline HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at, double t,
+                                                                                         const CellGrid& grid) {
   ReuseCell c;
   // Nearest by floor(x + 0.5) in two instructions, not libm's llround call; |x| < 2^63 for any
   // lattice and interval the compiler sets.
@@ -629,6 +631,11 @@ HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at,
                                 static_cast<double>(c.index[2]));
   c.t0 = grid.interval * static_cast<double>(c.index[3]);
   return c;
+}
+
+[[gnu::always_inline]] inline HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at,
+                                                                                         double t) const {
+  return CellOf(at, t, reuse_grid_);
 }
 
 double HullPressureIntegrator::CrestNear(std::size_t group, const Pose& pose, const WaveField& waves, double t,

@@ -389,7 +389,7 @@ class HullPressureIntegrator {
     CellGrid(double l, double i) : lattice(l), interval(i), per_lattice(1.0 / l), per_interval(1.0 / i) {}
   };
   CellGrid reuse_grid_, crest_grid_;
-  ReuseCell CellOf(const Vec3& at, double t) const { return CellOf(at, t, reuse_grid_); }
+  ReuseCell CellOf(const Vec3& at, double t) const;
   static ReuseCell CellOf(const Vec3& at, double t, const CellGrid& grid);
   // Per-cluster mode: the crests near a group are bounded over cells this many times the reuse's
   // lattice and interval, so that a group's bound is recomputed every few tens of steps (bench/
