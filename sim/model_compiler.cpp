@@ -542,8 +542,9 @@ void ChooseWaveStations(Model& m, double ramp) {
     m.warnings.push_back(choice.method == "vertices"
                              ? "the sea's short waves need the wave field at every hull vertex a crest can reach (of " +
                                    std::to_string(choice.pressure->VertexCount()) + "): slower"
-                             : "the sea's short waves need the wave field at every hull cluster (" +
-                                   std::to_string(choice.pressure->ClusterCount()) + " points a step): slower");
+                             : "the sea's short waves need the wave field at every hull cluster the crests near it can "
+                               "reach (of " +
+                                   std::to_string(choice.pressure->ClusterCount()) + "): slower");
   }
   const auto& chosen = choice.pressure;
   m.wave_method = choice.method;
