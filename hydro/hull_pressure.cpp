@@ -580,20 +580,18 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
       scratch.crests.resize(groups_.size());
     }
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-      // Cheap culls before any wave model: the box cannot reach the highest crest, or (with reuse,
-      // memoised) the highest crest near it. In Tp 1 s chop of Hs 0.1 m the first is 0.21 m, the second
-      // 0.12 m on average over a 0.1 m disc and 0.04 s (tests/hydro/linear_waves_test.cpp): a fifth of
-      // the default SWATH's expansions a step are left out.
-      if (OutOfReach(groups_[g], pose, reach)) {
-        ++stats.dry_groups;
-        continue;
-      }
-      // A crest near a group culls only what is above the mean level (the bound is at least 0): groups
-      // wholly below it (most of a SWATH's) are not bounded.
-      const bool above_mean_level = (pose.R_NB * groups_[g].centre + pose.p_NB_N).z() < groups_[g].half.norm();
-      const double crest =
-          reuse_lattice_ > 0 && above_mean_level ? CrestNear(g, pose, waves, t, scratch.crests[g]) : reach;
-      if (OutOfReach(groups_[g], pose, crest)) {
+      // Cheap culls before any wave model: the box cannot reach the highest crest anywhere, or (with
+      // reuse, memoised) the highest crest near it. In Tp 1 s chop of Hs 0.1 m the first is 0.21 m, the
+      // second about 0.12 m on average over the default SWATH's groups: a fifth of its expansions a
+      // step are left out. The second culls only what is above the mean level (the bound is at least
+      // 0), so groups wholly below it (most of a SWATH's) are not bounded.
+      const Cluster& box = groups_[g];
+      const Vec3 centre_N = pose.R_NB * box.centre + pose.p_NB_N;
+      const bool reaches_above_mean_level = centre_N.z() < box.half.norm();
+      const double crest = reuse_lattice_ > 0 && reaches_above_mean_level && !OutOfReach(box, pose, reach)
+                               ? CrestNear(g, centre_N, waves, t, scratch.crests[g])
+                               : reach;
+      if (OutOfReach(box, pose, crest)) {
         ++stats.dry_groups;
         continue;
       }
@@ -638,21 +636,23 @@ void HullPressureIntegrator::SetReuse(double lattice, double interval) {
   return CellOf(at, t, reuse_grid_);
 }
 
-double HullPressureIntegrator::CrestNear(std::size_t group, const Pose& pose, const WaveField& waves, double t,
+double HullPressureIntegrator::CrestNear(std::size_t group, const Vec3& centre_N, const WaveField& waves, double t,
                                          Scratch::Crest& crest) const {
-  const Cluster& g = groups_[group];
-  const double lattice = crest_grid_.lattice, interval = crest_grid_.interval;
-  const ReuseCell cell = CellOf(pose.R_NB * g.centre + pose.p_NB_N, t, crest_grid_);
-  if (crest.cell == cell.index && crest.field == waves.Id() && crest.lattice == lattice &&
-      crest.interval == interval) {
+  // The box is within |half| of its centre, the centre within half a cell's diagonal of the cell's
+  // point horizontally (the cell's height does not matter: it is not in the key).
+  const ReuseCell cell = CellOf(centre_N, t, crest_grid_);
+  const double radius = groups_[group].half.norm() + kHalfDiagonalPerLattice2D * crest_grid_.lattice;
+  const auto& i = cell.index;
+  const auto& j = crest.cell;
+  if (i[0] == j[0] && i[1] == j[1] && i[3] == j[3] && crest.field == waves.Id() && crest.radius == radius &&
+      crest.lattice == crest_grid_.lattice && crest.interval == crest_grid_.interval) {
     return crest.height;
   }
-  // The box is within |half| of its centre, the centre within half a cell's diagonal of the cell's point.
-  crest.height = waves.MaxElevationNear(cell.point.x(), cell.point.y(), cell.t0,
-                                        g.half.norm() + kReuseReachPerLattice * lattice, 0.5 * interval);
+  crest.height = waves.MaxElevationNear(cell.point.x(), cell.point.y(), cell.t0, radius, 0.5 * crest_grid_.interval);
   crest.field = waves.Id();
-  crest.lattice = lattice;
-  crest.interval = interval;
+  crest.radius = radius;
+  crest.lattice = crest_grid_.lattice;
+  crest.interval = crest_grid_.interval;
   crest.cell = cell.index;
   return crest.height;
 }

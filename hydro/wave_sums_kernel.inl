@@ -213,7 +213,8 @@ double ElevationBoundWith(const ComponentArrays& c, double x, double y, double t
     const V k = M::Load(c.k + i);
     V si, co, sd, cd;
     M::SinCos(Phase<V, M>(c, i, k, M::Load(c.cb + i), M::Load(c.sb + i), X, Y, T), &si, &co);
-    const V d = k * R + M::Load(c.omega + i) * H;
+    const V w = M::Load(c.omega + i);
+    const V d = (k < zero ? -k : k) * R + (w < zero ? -w : w) * H;  // |k| and |w|: a table takes any sign
     M::SinCos(d < pi ? d : pi, &sd, &cd);
     // a cos(theta) = |a| cos(theta + pi) for a < 0: the same with a cos(theta) and |a| |sin(theta)|.
     const V a = M::Load(c.a + i), ac = a * co;

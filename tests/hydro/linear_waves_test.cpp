@@ -62,8 +62,8 @@ SeaSpec BenchmarkSea(std::uint64_t seed) {
 }
 
 // The benchmark sea's spectrum and spreading as Hs 0.1 m river chop of peak period tp [s].
-SeaSpec RiverChop(double tp) {
-  SeaSpec s = BenchmarkSea(4);
+SeaSpec RiverChop(double tp, std::uint64_t seed = 4) {
+  SeaSpec s = BenchmarkSea(seed);
   s.hs = 0.1;
   s.tp = tp;
   return s;
@@ -324,8 +324,11 @@ TEST(LinearWaves, MaxElevationNearBoundsTheSurfaceAndIsItsMaximumForOneComponent
   for (const double a : {0.05, -0.03}) {
     const double k = 4.0, w = std::sqrt(k * kG), b = 0.3;
     const LinearWaveField one({WaveComponent{a, w, k, b, 0.7}}, INFINITY, 0.0);
-    for (const double t : {0.0, 0.11, 0.4, 1.3}) {
-      const double x = 0.2, y = -0.1;
+    const double x = 0.2, y = -0.1;
+    // theta = w t + 0.7 - k (x cos b + y sin b): a crest (theta = 0) and a trough (theta = pi) at the
+    // centre, each the surface's highest point there for one sign of a, and times in between.
+    const double at_centre = 0.7 - k * (x * std::cos(b) + y * std::sin(b));
+    for (const double t : {0.0, 0.11, 0.4, 1.3, (2 * kPi - at_centre) / w, (3 * kPi - at_centre) / w}) {
       double sampled = -1;
       for (int i = -200; i <= 200; ++i) {
         for (int j = -20; j <= 20; ++j) {
@@ -338,10 +341,7 @@ TEST(LinearWaves, MaxElevationNearBoundsTheSurfaceAndIsItsMaximumForOneComponent
       EXPECT_NEAR(bound, std::max(0.0, sampled), 2e-5 * std::abs(a)) << a << " " << t;
     }
   }
-  SeaSpec chop = BenchmarkSea(7);
-  chop.hs = 0.1;
-  chop.tp = 1.0;
-  const LinearWaveField sea(DrawSea(chop, INFINITY, kG), INFINITY, 0.0);
+  const LinearWaveField sea(DrawSea(RiverChop(1.0, 7), INFINITY, kG), INFINITY, 0.0);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   double mean_bound = 0;
@@ -391,7 +391,9 @@ TEST(FroudeKrylov, CrestsNearTheHullCullOnlyWhatTheyCannotReach) {
   // The twin hull with struts standing 0.35 m out of Tp 1 s chop (Hs 0.1 m, 64 components: the sum of
   // the amplitudes is 0.2 m) in the per-cluster mode with reuse, drifting and rocking for 0.5 s: with
   // the crests near each group bounded, the upper struts are left without an expansion, and every
-  // wrench is the one the highest crest anywhere gives (what is culled is dry), to round-off.
+  // wrench is the one the highest crest anywhere gives, to round-off. What is culled is dry; the
+  // clusters' first-order model could still have wetted some of it (a crest linearised beyond its
+  // top), and on this run it wets none.
   const TriangleMesh hull = TwinHull(-0.35, 12);
   const SeaSpec chop = RiverChop(1.0);
   const LinearWaveField sea(DrawSea(chop, 20.0, kG), 20.0, 0.0);
@@ -408,9 +410,8 @@ TEST(FroudeKrylov, CrestsNearTheHullCullOnlyWhatTheyCannotReach) {
     PressureStats near_stats, anywhere_stats;
     const Wrench near = integrator.PressureWrench(pose, 1000 * kG, sea, t, &near_stats, &near_scratch);
     const Wrench far = integrator.PressureWrench(pose, 1000 * kG, anywhere, t, &anywhere_stats, &anywhere_scratch);
-    const double scale = far.force_B.norm();
-    EXPECT_NEAR((near.force_B - far.force_B).norm(), 0.0, 1e-12 * scale) << t;
-    EXPECT_NEAR((near.torque_B - far.torque_B).norm(), 0.0, 1e-12 * scale) << t;
+    EXPECT_NEAR((near.force_B - far.force_B).norm(), 0.0, 1e-12 * far.force_B.norm()) << t;
+    EXPECT_NEAR((near.torque_B - far.torque_B).norm(), 0.0, 1e-12 * far.torque_B.norm()) << t;
     near_expansions += near_stats.wave_expansions;
     anywhere_expansions += anywhere_stats.wave_expansions;
   }

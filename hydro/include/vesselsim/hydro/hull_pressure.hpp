@@ -145,10 +145,11 @@ class HullPressureIntegrator {
     std::vector<Reused> reused;
     std::vector<Reused> reused_clusters;  // per-cluster mode: per cluster, then per group
     // Per-cluster mode with reuse: per group, the highest crest near it (WaveField::MaxElevationNear)
-    // over the cell of the crest lattice and interval its centre and time fall in, and that key.
+    // over the cell of the crest lattice and interval its centre and time fall in (the cell's height
+    // left out), and all that it is a function of besides: the field, the radius and the grid.
     struct Crest {
       std::uint64_t field = 0;  // WaveField::Id, 0: none
-      double lattice = 0, interval = 0;
+      double radius = 0, lattice = 0, interval = 0;
       std::array<std::int64_t, 4> cell{};
       double height = 0;  // [m] above the mean level
     };
@@ -392,12 +393,15 @@ class HullPressureIntegrator {
   ReuseCell CellOf(const Vec3& at, double t) const;
   static ReuseCell CellOf(const Vec3& at, double t, const CellGrid& grid);
   // Per-cluster mode: the crests near a group are bounded over cells this many times the reuse's
-  // lattice and interval, so that a group's bound is recomputed every few tens of steps (bench/
-  // chop_bench.cpp) and is tight where it counts, on the peak's waves.
+  // lattice and interval, so that a group's bound is recomputed every few tens of steps and stays
+  // tight where it counts, on the peak's waves (bench/chop_bench.cpp at Tp 1 s: 4 and 2 measured
+  // against 8 and 2, 8 and 4, 16 and 4, within the machine's noise of each other).
   static constexpr double kCrestLatticePerReuse = 4, kCrestIntervalPerReuse = 2;
-  // The highest crest that can reach `group` in `pose` at t: MaxElevationNear over the group's radius
-  // and its crest cell, memoised per cell in `crest` (a pure function of the cell, like Recall's).
-  double CrestNear(std::size_t group, const Pose& pose, const WaveField& waves, double t,
+  static constexpr double kHalfDiagonalPerLattice2D = 0.7071067811865476;  // sqrt(2) / 2
+  // The highest crest that can reach `group` (its centre at centre_N) at t: MaxElevationNear over the
+  // group's radius and its crest cell, memoised per cell in `crest` (a pure function of the cell, like
+  // Recall's).
+  double CrestNear(std::size_t group, const Vec3& centre_N, const WaveField& waves, double t,
                    Scratch::Crest& crest) const;
   // Whether `reused` holds the expansion of `waves` for (cell, band), computing it by `expand(&e)` if
   // not: false for a field without time rates.
