@@ -575,7 +575,7 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
   // (tests/experiments/rao_sweep_test.cpp), whose frequency domain damps absolute velocity, is pinned
   // to it (a finding left open: issue 13's note).
   if (per_cluster_) {
-    if (reuse_lattice_ > 0) {
+    if (ReuseLattice() > 0) {
       scratch.reused_clusters.resize(clusters_.size() + groups_.size());
       scratch.crests.resize(groups_.size());
     }
@@ -586,12 +586,16 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
       // step are left out. The second culls only what is above the mean level (the bound is at least
       // 0), so groups wholly below it (most of a SWATH's) are not bounded.
       const Cluster& box = groups_[g];
-      const Vec3 centre_N = pose.R_NB * box.centre + pose.p_NB_N;
-      const bool reaches_above_mean_level = centre_N.z() < box.half.norm();
-      const double crest = reuse_lattice_ > 0 && reaches_above_mean_level && !OutOfReach(box, pose, reach)
-                               ? CrestNear(g, centre_N, waves, t, scratch.crests[g])
-                               : reach;
-      if (OutOfReach(box, pose, crest)) {
+      double crest = reach;
+      bool dry = OutOfReach(box, pose, crest);
+      if (!dry && ReuseLattice() > 0) {
+        const Vec3 centre_N = pose.R_NB * box.centre + pose.p_NB_N;
+        if (centre_N.z() < box.half.norm()) {
+          crest = CrestNear(g, centre_N, waves, t, scratch.crests[g]);
+          dry = OutOfReach(box, pose, crest);
+        }
+      }
+      if (dry) {
         ++stats.dry_groups;
         continue;
       }
@@ -606,8 +610,6 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
 void HullPressureIntegrator::SetReuse(double lattice, double interval) {
   VESSELSIM_CHECK(lattice >= 0 && interval >= 0 && (lattice > 0) == (interval > 0),
                   "reuse takes a lattice and an interval, both positive, or neither");
-  reuse_lattice_ = lattice;
-  reuse_interval_ = interval;
   reuse_grid_ = lattice > 0 ? CellGrid(lattice, interval) : CellGrid();
   crest_grid_ = lattice > 0 ? CellGrid(kCrestLatticePerReuse * lattice, kCrestIntervalPerReuse * interval) : CellGrid();
 }
@@ -665,7 +667,7 @@ bool HullPressureIntegrator::Recall(Scratch::Reused& reused, const WaveField& wa
   const auto& i = cell.index;
   const auto& j = reused.cell;
   if (i[0] == j[0] && i[1] == j[1] && i[2] == j[2] && i[3] == j[3] && reused.field == waves.Id() &&
-      reused.first_order == first_order && reused.lattice == reuse_lattice_ && reused.interval == reuse_interval_ &&
+      reused.first_order == first_order && reused.lattice == ReuseLattice() && reused.interval == ReuseInterval() &&
       reused.begin == band.begin && reused.end == band.end && reused.depth == band.depth) {
     return true;
   }
@@ -675,8 +677,8 @@ bool HullPressureIntegrator::Recall(Scratch::Reused& reused, const WaveField& wa
   reused.begin = band.begin;
   reused.end = band.end;
   reused.depth = band.depth;
-  reused.lattice = reuse_lattice_;
-  reused.interval = reuse_interval_;
+  reused.lattice = ReuseLattice();
+  reused.interval = ReuseInterval();
   reused.cell = cell.index;
   if (rates) ++stats.fresh_expansions;
   return rates;
@@ -721,7 +723,7 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
                                               Scratch& scratch, PressureStats& stats) const {
   std::vector<StationModel>& models = scratch.models;
   models.resize(levels_.back().offset + levels_.back().stations.size());
-  if (reuse_lattice_ > 0) scratch.reused.resize(models.size());
+  if (ReuseLattice() > 0) scratch.reused.resize(models.size());
   const Mat3& R = pose.R_NB;
   const Eigen::Matrix<double, 2, 3> horizontal = R.topRows<2>();
   for (const DetailLevel& level : levels_) {
@@ -737,7 +739,7 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
         model = StationModel{};
         continue;
       }
-      Scratch::Reused* memo = reuse_lattice_ > 0 ? &scratch.reused[level.offset + s] : nullptr;
+      Scratch::Reused* memo = ReuseLattice() > 0 ? &scratch.reused[level.offset + s] : nullptr;
       const WaveExpansion e = ExpandStation(level, s, at, waves, t, memo, stats);
       // The expansion about its origin o (the station, or its lattice point) as quadratics in body
       // coordinates r, at NED point R r + p:
@@ -959,7 +961,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
   const auto exact_at = [&](const Vec3& centre_B, std::size_t slot) {
     ++stats.wave_expansions;
     const Vec3 at = pose.R_NB * centre_B + pose.p_NB_N;
-    if (reuse_lattice_ > 0) {
+    if (ReuseLattice() > 0) {
       const ReuseCell cell = CellOf(at, t);
       if (Recall(scratch.reused_clusters[slot], waves, cell, ComponentBand{}, true, stats, [&](WaveExpansionInTime* e) {
             return waves.ExpandToFirstOrderInTime(cell.point, cell.t0, e);
@@ -1068,7 +1070,7 @@ double HullPressureIntegrator::LevelError(std::size_t level, double k, double om
     const double r = (grp.centre - l.stations[s]).norm() + half + lattice_reach;
     const double depth = std::max(0.0, z - half - lift);
     area += a;
-    error += a * RelativeWaveModelError(k, omega, r, 0.0, reuse_interval_) * std::exp(-k * depth);
+    error += a * RelativeWaveModelError(k, omega, r, 0.0, ReuseInterval()) * std::exp(-k * depth);
   }
   return area > 0 ? error / area : 0.0;
 }

@@ -206,11 +206,11 @@ class HullPressureIntegrator {
   // every station is expanded about itself at every call. Fields without time rates are never reused.
   // In per-cluster mode the same holds for the first-order expansions about the clusters' centres.
   void SetReuse(double lattice, double interval);
-  double ReuseLattice() const { return reuse_lattice_; }
-  double ReuseInterval() const { return reuse_interval_; }
+  double ReuseLattice() const { return reuse_grid_.lattice; }
+  double ReuseInterval() const { return reuse_grid_.interval; }
   // How far an expansion's point can be from where it is used: half the lattice cell's diagonal [m].
   static constexpr double kReuseReachPerLattice = 0.8660254037844386;  // sqrt(3) / 2
-  double ReuseReach() const { return kReuseReachPerLattice * reuse_lattice_; }
+  double ReuseReach() const { return kReuseReachPerLattice * reuse_grid_.lattice; }
   bool PerVertex() const { return per_vertex_; }
   bool PerCluster() const { return per_cluster_; }
   std::size_t ClusterCount() const { return clusters_.size(); }
@@ -375,7 +375,6 @@ class HullPressureIntegrator {
   bool per_vertex_ = false;   // waves: the field is summed at every vertex a crest can reach
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
   double deep_group_depth_ = 1e300;
-  double reuse_lattice_ = 0, reuse_interval_ = 0;
   // Reuse: the lattice point nearest a NED point and the middle of the interval of a time.
   struct ReuseCell {
     std::array<std::int64_t, 4> index;
@@ -389,7 +388,7 @@ class HullPressureIntegrator {
     CellGrid() = default;
     CellGrid(double l, double i) : lattice(l), interval(i), per_lattice(1.0 / l), per_interval(1.0 / i) {}
   };
-  CellGrid reuse_grid_, crest_grid_;
+  CellGrid reuse_grid_, crest_grid_;  // SetReuse's lattice and interval (zero: no reuse), and the crests'
   ReuseCell CellOf(const Vec3& at, double t) const;
   static ReuseCell CellOf(const Vec3& at, double t, const CellGrid& grid);
   // Per-cluster mode: the crests near a group are bounded over cells this many times the reuse's
