@@ -577,6 +577,7 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
   if (per_cluster_) {
     if (ReuseLattice() > 0) {
       scratch.reused_clusters.resize(clusters_.size() + groups_.size());
+      scratch.lattice_rows.SetSpan(lattice_span_);
       scratch.crests.resize(groups_.size());
     }
     for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -612,6 +613,9 @@ void HullPressureIntegrator::SetReuse(double lattice, double interval) {
                   "reuse takes a lattice and an interval, both positive, or neither");
   reuse_grid_ = lattice > 0 ? CellGrid(lattice, interval) : CellGrid();
   crest_grid_ = lattice > 0 ? CellGrid(kCrestLatticePerReuse * lattice, kCrestIntervalPerReuse * interval) : CellGrid();
+  double radius = 0;
+  for (const Cluster& g : groups_) radius = std::max(radius, g.centre.norm() + g.half.norm());
+  lattice_span_ = lattice > 0 ? static_cast<std::size_t>(2 * radius / lattice) + 3 : 0;
 }
 
 // Inline: per station and per cluster every step (bench/chop_bench.cpp: 6 % of a Tp 1 s step out of line).
@@ -964,7 +968,8 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
     if (ReuseLattice() > 0) {
       const ReuseCell cell = CellOf(at, t);
       if (Recall(scratch.reused_clusters[slot], waves, cell, ComponentBand{}, true, stats, [&](WaveExpansionInTime* e) {
-            return waves.ExpandToFirstOrderInTime(cell.point, cell.t0, e);
+            return waves.ExpandToFirstOrderInTimeOnLattice(
+                {cell.point, cell.t0, cell.index, reuse_grid_.lattice, reuse_grid_.interval}, scratch.lattice_rows, e);
           })) {
         const WaveExpansionInTime& reused = scratch.reused_clusters[slot].expansion;
         return Linearise(reused.FirstOrderAt(t, waves.Ramp(t), at), at, centre_B, pose);

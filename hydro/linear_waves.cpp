@@ -293,6 +293,27 @@ bool LinearWaveField::ExpandToFirstOrderInTime(const Vec3& p, double t0, WaveExp
   return true;
 }
 
+bool LinearWaveField::ExpandToFirstOrderInTimeOnLattice(const LatticePoint& point, LatticeRows& rows,
+                                                        WaveExpansionInTime* e) const {
+  const detail::ComponentArrays arrays = table_.View();
+  // The field's id as a double is exact below 2^53 fields.
+  const std::array<double, 3> key{static_cast<double>(Id()), point.lattice, point.interval};
+  const double coordinate[4] = {point.p_N.x(), point.p_N.y(), point.t0, point.p_N.z()};
+  const std::size_t lattice_axis[4] = {0, 1, 3, 2};  // the rows' x, y, t, z in LatticePoint::index
+  const double* row[4];
+  for (int axis = 0; axis < 4; ++axis) {
+    row[axis] = rows.Row(key, arrays.size, axis, point.index[lattice_axis[axis]], [&](double* re, double* im) {
+      detail::LatticeRow(arrays, axis, coordinate[axis], re, im);
+    });
+  }
+  const std::size_t n = arrays.size;
+  const detail::LatticePhasors phasors{row[0], row[0] + n, row[1], row[1] + n, row[2], row[2] + n, row[3]};
+  const detail::WaveGradientsInTime s = detail::SumGradientsInTimeOnLattice(arrays, phasors);
+  *e = InTime(point.t0, FirstOrderExpansion(point.p_N, s.at, 1.0), FirstOrderExpansion(point.p_N, s.rate, 1.0),
+              s.ztt, s.qtt);
+  return true;
+}
+
 void LinearWaveField::Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
                             double* q) const {
   detail::SumHeads(table_.View(), x, y, z, n, t, zeta, q);

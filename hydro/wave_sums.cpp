@@ -10,6 +10,7 @@ struct ScalarMath {
   static constexpr std::size_t kWidth = 1;
   static double Broadcast(double x) { return x; }
   static double Load(const double* p) { return *p; }
+  static void Store(double* p, double x) { *p = x; }
   static double Exp(double x) { return std::exp(x); }
   static double Cos(double x) { return std::cos(x); }
   static void SinCos(double x, double* s, double* c) {
@@ -78,6 +79,14 @@ WaveGradientsInTime SumGradientsInTimeScalar(const ComponentArrays& c, double x,
   return SumGradientsInTimeWith<double, ScalarMath>(c, x, y, z, t);
 }
 
+WaveGradientsInTime SumGradientsInTimeOnLatticeScalar(const ComponentArrays& c, const LatticePhasors& p) {
+  return SumGradientsInTimeOnLatticeWith<double, ScalarMath>(c, p);
+}
+
+void LatticeRowScalar(const ComponentArrays& c, int axis, double s, double* re, double* im) {
+  LatticeRowWith<double, ScalarMath>(c, axis, s, re, im);
+}
+
 void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                     double t, double* zeta, double* q) {
   SumHeadsWith<double, ScalarMath>(c, x, y, z, n, t, zeta, q);
@@ -101,6 +110,12 @@ WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, doubl
 }
 WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
   return SumGradientsInTimeScalar(c, x, y, z, t);
+}
+WaveGradientsInTime SumGradientsInTimeOnLatticeAvx2(const ComponentArrays& c, const LatticePhasors& p) {
+  return SumGradientsInTimeOnLatticeScalar(c, p);
+}
+void LatticeRowAvx2(const ComponentArrays& c, int axis, double s, double* re, double* im) {
+  LatticeRowScalar(c, axis, s, re, im);
 }
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                   double t, double* zeta, double* q) {
@@ -131,6 +146,18 @@ WaveSumsInTime SumComponentsInTime(const ComponentArrays& c, double x, double y,
 
 WaveGradientsInTime SumGradientsInTime(const ComponentArrays& c, double x, double y, double z, double t) {
   return HaveSimdWaveSums() ? SumGradientsInTimeAvx2(c, x, y, z, t) : SumGradientsInTimeScalar(c, x, y, z, t);
+}
+
+WaveGradientsInTime SumGradientsInTimeOnLattice(const ComponentArrays& c, const LatticePhasors& p) {
+  return HaveSimdWaveSums() ? SumGradientsInTimeOnLatticeAvx2(c, p) : SumGradientsInTimeOnLatticeScalar(c, p);
+}
+
+void LatticeRow(const ComponentArrays& c, int axis, double s, double* re, double* im) {
+  if (HaveSimdWaveSums()) {
+    LatticeRowAvx2(c, axis, s, re, im);
+  } else {
+    LatticeRowScalar(c, axis, s, re, im);
+  }
 }
 
 void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,

@@ -12,6 +12,7 @@ struct Avx2Math {
   static constexpr std::size_t kWidth = ComponentArrays::kLanes;
   static __m256d Broadcast(double x) { return _mm256_set1_pd(x); }
   static __m256d Load(const double* p) { return _mm256_loadu_pd(p); }
+  static void Store(double* p, __m256d x) { _mm256_storeu_pd(p, x); }
   // SLEEF's 3.5-ULP sin/cos and 1-ULP exp (the scalar build's libm is within 1 ULP; the test of the
   // two builds allows for the difference).
   static __m256d Exp(__m256d x) { return Sleef_expd4_u10avx2(x); }
@@ -56,6 +57,14 @@ WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, doubl
 
 WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
   return SumGradientsInTimeWith<__m256d, Avx2Math>(c, x, y, z, t);
+}
+
+WaveGradientsInTime SumGradientsInTimeOnLatticeAvx2(const ComponentArrays& c, const LatticePhasors& p) {
+  return SumGradientsInTimeOnLatticeWith<__m256d, Avx2Math>(c, p);
+}
+
+void LatticeRowAvx2(const ComponentArrays& c, int axis, double s, double* re, double* im) {
+  LatticeRowWith<__m256d, Avx2Math>(c, axis, s, re, im);
 }
 
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,

@@ -1,6 +1,6 @@
 // The body of SumComponents for one lane type V (double, or a vector of doubles with GCC/clang
 // vector-extension arithmetic) and its math M (M::SinCos(x, &s, &c), M::Exp(x), M::Load(p),
-// M::Broadcast(x), M::Sum(v), M::Cos(x)). Included by wave_sums.cpp and wave_sums_avx2.cpp only.
+// M::Broadcast(x), M::Sum(v), M::Cos(x), M::Store(p, v)). Included by wave_sums.cpp and wave_sums_avx2.cpp only.
 //
 // Component i: theta = w t + phase - k (x cos b + y sin b), zeta = a cos(theta); below the mean level
 // the head is q = a cos(theta) ch(z) and the velocity a w (cs(z) cos(theta) along b, -ss(z) sin(theta)
@@ -167,6 +167,59 @@ WaveGradientsInTime SumGradientsInTimeWith(const ComponentArrays& c, double x, d
   LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
   AddAllComponents<false, true, V, M>(c, x, y, zp, t, s, &rates, &second);
   return {ReduceGradients<V, M>(s), ReduceGradients<V, M>(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
+}
+
+// The same at a lattice point from the components' phasors there (LatticePhasors): the phasor of
+// theta is the product of the point's horizontal ones and the time's, and e^{-kz} is tabulated, so a
+// point takes no sin, cos or exp of its own.
+template <bool kDeep, class V, class M>
+[[gnu::always_inline]] inline void AddLatticeComponents(const ComponentArrays& c, const LatticePhasors& p,
+                                                        std::size_t begin, std::size_t end, LaneSums<V>& s,
+                                                        LaneSums<V>& rates, LaneSecondRates<V>& second) {
+  for (std::size_t i = begin; i < end; i += M::kWidth) {
+    const V xr = M::Load(p.x_re + i), xi = M::Load(p.x_im + i), yr = M::Load(p.y_re + i), yi = M::Load(p.y_im + i);
+    const V tr = M::Load(p.t_re + i), ti = M::Load(p.t_im + i);
+    const V sr = xr * yr - xi * yi, sim = xr * yi + xi * yr;
+    const V co = tr * sr - ti * sim, si = ti * sr + tr * sim;
+    V ch, sh, cs, ss;
+    Profiles<kDeep, V, M>(c, i, M::Load(p.decay + i), &ch, &sh, &cs, &ss);
+    const V a = M::Load(c.a + i), cb = M::Load(c.cb + i), sb = M::Load(c.sb + i), w = M::Load(c.omega + i);
+    AddTerms<false, V, M>(c, i, a, cb, sb, co, si, ch, sh, cs, ss, s);
+    AddTerms<false, V, M>(c, i, a, cb, sb, -(w * si), w * co, ch, sh, cs, ss, rates);
+    const V aww_co = M::Load(c.aww + i) * co;
+    second.ztt -= aww_co;
+    second.qtt -= aww_co * ch;
+  }
+}
+
+template <class V, class M>
+WaveGradientsInTime SumGradientsInTimeOnLatticeWith(const ComponentArrays& c, const LatticePhasors& p) {
+  LaneSums<V> s = ZeroLaneSums<V, M>(), rates = s;
+  LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
+  AddLatticeComponents<false, V, M>(c, p, 0, c.deep_begin, s, rates, second);
+  AddLatticeComponents<true, V, M>(c, p, c.deep_begin, c.size, s, rates, second);
+  return {ReduceGradients<V, M>(s), ReduceGradients<V, M>(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
+}
+
+// One row of LatticePhasors: per component, the phasor of -k cos(b) s (axis 0), -k sin(b) s (axis 1)
+// or w s + phase (axis 2) into (re, im), or e^{-k s} (axis 3) into re.
+template <class V, class M>
+void LatticeRowWith(const ComponentArrays& c, int axis, double s, double* re, double* im) {
+  const V S = M::Broadcast(s);
+  for (std::size_t i = 0; i < c.size; i += M::kWidth) {
+    const V k = M::Load(c.k + i);
+    if (axis == 3) {
+      M::Store(re + i, M::Exp(-(k * S)));
+      continue;
+    }
+    const V theta = axis == 0   ? -(k * M::Load(c.cb + i)) * S
+                    : axis == 1 ? -(k * M::Load(c.sb + i)) * S
+                                : M::Load(c.omega + i) * S + M::Load(c.phase + i);
+    V si, co;
+    M::SinCos(theta, &si, &co);
+    M::Store(re + i, co);
+    M::Store(im + i, si);
+  }
 }
 
 // zeta and q only, point by point (the hull pressure's per-vertex evaluation), with cos alone.

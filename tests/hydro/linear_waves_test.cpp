@@ -272,6 +272,59 @@ TEST(LinearWaves, FirstOrderSpaceTimeExpansionStaysWithinItsEstimate) {
   EXPECT_GT(worst, a * RelativeWaveModelError(k, w, 0.0, r));
 }
 
+TEST(LinearWaves, LatticeExpansionIsThePointExpansionWhateverItsRowsHeld) {
+  // ExpandToFirstOrderInTimeOnLattice (the per-cluster mode's fresh expansions) against
+  // ExpandToFirstOrderInTime at the same point and time, in Tp 1 s chop on its lattice: equal to
+  // round-off; bit for bit the same whether its rows were held, evicted by a point 1024 cells along
+  // (the slots are direct-mapped, 1024 by default) or emptied by another field's, so the rows never
+  // change a result; a point whose rows are all held fills none; and over a span of 2048 slots the two
+  // points keep their rows.
+  const LinearWaveField sea(DrawSea(RiverChop(1.0), INFINITY, kG), INFINITY, 0.0);
+  const LinearWaveField other(DrawSea(RiverChop(1.0, 5), INFINITY, kG), INFINITY, 0.0);
+  const auto [k_max, w_max] = HighestWaveNumberAndFrequency(sea);
+  const double lattice = 0.1 / k_max, interval = 0.25 / sea.MeanCubicFrequency();
+  const auto point = [&](std::int64_t ix, std::int64_t iy, std::int64_t iz, std::int64_t it) {
+    return LatticePoint{lattice * Vec3(double(ix), double(iy), double(iz)), interval * double(it), {ix, iy, iz, it},
+                        lattice, interval};
+  };
+  const auto values = [](const WaveExpansionInTime& e) {
+    return std::array<double, 8>{e.at.elevation,         e.at.head,          e.at.head_gradient.z(),
+                                 e.at.elevation_gradient.x(), e.elevation_rate, e.head_rate,
+                                 e.elevation_rate2,      e.head_gradient_rate.y()};
+  };
+  double amplitudes = 0;  // a scale for the sums' round-off: sum a k w
+  for (const auto& c : sea.components()) amplitudes += c.amplitude * c.k * c.omega;
+  LatticeRows rows;
+  const LatticePoint p = point(-37, 211, 12, 900), far = point(-37 + 1024, 211, 12, 900);
+  WaveExpansionInTime first, again, evicted, emptied, direct, unused;
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, rows, &first));
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTime(p.p_N, p.t0, &direct));
+  const auto a = values(first), d = values(direct);
+  for (std::size_t f = 0; f < a.size(); ++f) EXPECT_NEAR(a[f], d[f], 1e-12 * amplitudes) << f;
+  EXPECT_EQ(first.at.origin, p.p_N);
+  EXPECT_EQ(first.t0, p.t0);
+  const std::size_t fills = rows.Fills();
+  EXPECT_EQ(fills, 4u);  // x, y, t and z
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, rows, &again));
+  EXPECT_EQ(rows.Fills(), fills);
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(far, rows, &unused));
+  EXPECT_EQ(rows.Fills(), fills + 1);  // its x row took p's slot
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, rows, &evicted));
+  ASSERT_TRUE(other.ExpandToFirstOrderInTimeOnLattice(p, rows, &unused));
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, rows, &emptied));
+  EXPECT_EQ(values(again), a);
+  EXPECT_EQ(values(evicted), a);
+  EXPECT_EQ(values(emptied), a);
+  EXPECT_NE(values(unused), a);  // the other sea's rows were not this one's
+  rows.SetSpan(2048);
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, rows, &again));
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(far, rows, &unused));
+  const std::size_t both = rows.Fills();
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, rows, &again));
+  EXPECT_EQ(rows.Fills(), both);
+  EXPECT_EQ(values(again), a);
+}
+
 TEST(LinearWaves, BandsOfComponentsAddUpToTheWholeSeaAndDropOnlyWhatHasDecayed) {
   // The components come sorted by wave number; expansions of the bands [0, 20) and [20, 64) add up to
   // the whole. At 2 m a band drops the components with e^{-2 k} < 1 %: what it leaves out is

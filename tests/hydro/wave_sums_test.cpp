@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include "vesselsim/hydro/geometry.hpp"
 #include "vesselsim/hydro/linear_waves.hpp"
@@ -101,6 +104,60 @@ TEST(WaveSums, SimdElevationBoundEqualsTheScalarOneToRoundOff) {
         EXPECT_NEAR(detail::ElevationBoundAvx2(table.View(), x, y, t, radius, 0.01),
                     detail::ElevationBoundScalar(table.View(), x, y, t, radius, 0.01), 1e-11 * amplitudes)
             << n << " " << radius;
+      }
+    }
+  }
+}
+
+TEST(WaveSums, LatticeSumsAreThePointSumsToRoundOff) {
+  // SumGradientsInTimeOnLattice from the rows of a lattice point (LatticeRow) against
+  // SumGradientsInTime at the point itself, in both builds, for lane counts whole and not, in deep and
+  // finite depth, above and below the mean level, at indices either side of the origin: the product of
+  // the rows' phasors is the point's phasor to round-off of each row's phase (a few 1e-13 rad at the
+  // hundreds of radians of t of a few hundred seconds).
+  std::mt19937_64 rng(6);
+  std::uniform_int_distribution<std::int64_t> index(-3000, 3000);
+  const double lattice = 0.0028, interval = 0.028;  // Tp 1 s chop's (ReuseFor)
+  for (int n : {1, 5, 64, 257}) {
+    for (double depth : {double(INFINITY), 1.5}) {
+      const auto components = DrawSea(Chop(n), depth, 9.81);
+      const detail::ComponentTable table = Table(components, depth);
+      const detail::ComponentArrays arrays = table.View();
+      for (int trial = 0; trial < 4; ++trial) {
+        const std::int64_t ix = index(rng), iy = index(rng), iz = index(rng) / 30, it = 5000 + index(rng);
+        const double x = lattice * double(ix), y = lattice * double(iy), z = lattice * double(iz);
+        const double t = interval * double(it);
+        double scale = 0;  // of the rates' terms, as TimeRatesAreTheSumsDerivativesInTime's
+        for (const auto& c : components) {
+          scale += c.amplitude * std::pow(1 + c.k + c.omega, 2) * c.omega * std::exp(c.k * std::max(0.0, -z));
+        }
+        const detail::WaveGradientsInTime point = detail::SumGradientsInTimeScalar(arrays, x, y, z, t);
+        for (bool simd : {false, true}) {
+          if (simd && !detail::HaveSimdWaveSums()) continue;
+          std::vector<double> rows(8 * arrays.size);
+          const double coordinate[4] = {x, y, t, z};
+          for (int axis = 0; axis < 4; ++axis) {
+            double* re = rows.data() + 2 * axis * arrays.size;
+            (simd ? detail::LatticeRowAvx2 : detail::LatticeRowScalar)(arrays, axis, coordinate[axis], re,
+                                                                      re + arrays.size);
+          }
+          const double* r = rows.data();
+          const std::size_t m = arrays.size;
+          const detail::LatticePhasors phasors{r, r + m, r + 2 * m, r + 3 * m, r + 4 * m, r + 5 * m, r + 6 * m};
+          const detail::WaveGradientsInTime on_lattice =
+              (simd ? detail::SumGradientsInTimeOnLatticeAvx2 : detail::SumGradientsInTimeOnLatticeScalar)(arrays,
+                                                                                                          phasors);
+          const auto fields = [](const detail::WaveGradientsInTime& g) {
+            return std::array<double, 16>{g.at.z,    g.at.zx,   g.at.zy,   g.at.q,   g.at.qx,   g.at.qy,
+                                          g.at.qz,   g.rate.z,  g.rate.zx, g.rate.zy, g.rate.q, g.rate.qx,
+                                          g.rate.qy, g.rate.qz, g.ztt,     g.qtt};
+          };
+          const auto expected = fields(point), found = fields(on_lattice);
+          for (std::size_t f = 0; f < expected.size(); ++f) {
+            EXPECT_NEAR(found[f], expected[f], 1e-12 * scale) << "n " << n << " depth " << depth << " simd " << simd
+                                                              << " sum " << f;
+          }
+        }
       }
     }
   }

@@ -48,7 +48,10 @@
 //   mesh's linear interpolation of the head between vertices, sum a (k l)^2 / 8 (l the edge), but slower.
 //   Both skip what lies above the highest crest (MaxElevation, the sum of the amplitudes); with reuse
 //   the per-cluster mode also skips what lies above the crests near each group (MaxElevationNear over
-//   the group and a cell of space and time, CrestNear), far lower in a sea of many components.
+//   the group and a cell of space and time, CrestNear), far lower in a sea of many components. Its
+//   fresh expansions fall on the lattice too, so they take their sines, cosines and exponentials from
+//   rows the lattice's points share along each axis (WaveField::ExpandToFirstOrderInTimeOnLattice,
+//   LatticeRows in Scratch): a point's phasor is the product of its x, y and time rows'.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -144,6 +147,7 @@ class HullPressureIntegrator {
     };
     std::vector<Reused> reused;
     std::vector<Reused> reused_clusters;  // per-cluster mode: per cluster, then per group
+    LatticeRows lattice_rows;  // per-cluster mode: what its reuse cells' fresh expansions share
     // Per-cluster mode with reuse: per group, the highest crest near it (WaveField::MaxElevationNear)
     // over the cell of the crest lattice and interval its centre and time fall in (the cell's height
     // left out), and all that it is a function of besides: the field, the radius and the grid.
@@ -389,6 +393,9 @@ class HullPressureIntegrator {
     CellGrid(double l, double i) : lattice(l), interval(i), per_lattice(1.0 / l), per_interval(1.0 / i) {}
   };
   CellGrid reuse_grid_, crest_grid_;  // SetReuse's lattice and interval (zero: no reuse), and the crests'
+  // Lattice points across the hull along any world axis (its diameter about the origin over the
+  // lattice, and one either side): the span of Scratch::lattice_rows (LatticeRows::SetSpan).
+  std::size_t lattice_span_ = 0;
   ReuseCell CellOf(const Vec3& at, double t) const;
   static ReuseCell CellOf(const Vec3& at, double t, const CellGrid& grid);
   // Per-cluster mode: the crests near a group are bounded over cells this many times the reuse's

@@ -71,6 +71,8 @@ class LinearWaveField final : public WaveField {
   bool ExpandBandInTime(const Vec3& p_N, double t0, const ComponentBand& band, WaveExpansionInTime* e) const override;
   WaveExpansion ExpandToFirstOrder(const Vec3& p_N, double t) const override;
   bool ExpandToFirstOrderInTime(const Vec3& p_N, double t0, WaveExpansionInTime* e) const override;
+  bool ExpandToFirstOrderInTimeOnLattice(const LatticePoint& point, LatticeRows& rows,
+                                         WaveExpansionInTime* e) const override;
   void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
              double* q) const override;
   double MaxElevation() const override { return max_elevation_; }

@@ -6,8 +6,10 @@
 // point at NED depth z is under water when z + zeta > 0. The pressure head is p / (rho g): z for calm
 // water, z plus the dynamic head q of the incident waves otherwise.
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 #include "vesselsim/hydro/geometry.hpp"
 
@@ -75,6 +77,85 @@ struct ComponentBand {
   double depth = -1e300;
 };
 
+// A point of a space-time lattice: p = lattice * index[0..2] and t0 = interval * index[3] (the hull
+// pressure's reuse cells, hull_pressure.hpp).
+struct LatticePoint {
+  Vec3 p_N = Vec3::Zero();
+  double t0 = 0;
+  std::array<std::int64_t, 4> index{};
+  double lattice = 0, interval = 0;  // [m], [s]
+};
+
+// Rows of a field's per-component factors at the coordinates of a lattice's points, one row per
+// coordinate along each of its four axes (x, y, t, z), so that the lattice's points share them
+// (LinearWaveField::ExpandToFirstOrderInTimeOnLattice). Direct-mapped by index and tagged with it: a
+// row held is the row computing it afresh would give, so what the cache holds never changes a result.
+// Rows are allocated on first use and written only when needed. One per thread.
+class LatticeRows {
+ public:
+  LatticeRows() = default;
+  // A copy starts empty: it is a memo, so that changes no result.
+  LatticeRows(const LatticeRows& o) : span_(o.span_) {}
+  LatticeRows& operator=(const LatticeRows& o) {
+    span_ = o.span_;
+    Reset({}, 0);
+    return *this;
+  }
+  // Slots for at least `points` consecutive indices along each spatial axis: the user's extent over
+  // the lattice's spacing, so that its rows do not evict each other (the time axis takes two: a
+  // step's points share one interval). Empties the cache when that changes the slots.
+  void SetSpan(std::size_t points) {
+    std::size_t slots = 16;
+    while (slots < points) slots *= 2;
+    if (slots != span_) {
+      span_ = slots;
+      Reset(key_, width_);
+    }
+  }
+  // Row `index` of `axis` (0 x, 1 y, 2 t: re then im, `width` each; 3 z: `width`), filled by
+  // fill(re, im) unless held. The rows are keyed on `key` (the field and the lattice): another key
+  // empties the cache first.
+  template <class Fill>
+  const double* Row(const std::array<double, 3>& key, std::size_t width, int axis, std::int64_t index,
+                    const Fill& fill) {
+    if (key != key_ || width != width_) Reset(key, width);
+    const std::size_t slots = axis == 2 ? kTimeSlots : span_;
+    const std::size_t slot = static_cast<std::size_t>(index) & (slots - 1);
+    Axis& a = axes_[axis];
+    if (!a.rows) {
+      a.rows = std::make_unique_for_overwrite<double[]>(slots * 2 * width_);
+      a.tags = std::make_unique<std::int64_t[]>(slots);
+      for (std::size_t i = 0; i < slots; ++i) a.tags[i] = kNone;
+    }
+    double* row = a.rows.get() + slot * 2 * width_;
+    if (a.tags[slot] != index) {
+      fill(row, row + width_);
+      a.tags[slot] = index;
+      ++fills_;
+    }
+    return row;
+  }
+  std::size_t Fills() const { return fills_; }  // rows computed so far (diagnostics)
+
+ private:
+  static constexpr std::size_t kTimeSlots = 2;
+  static constexpr std::int64_t kNone = INT64_MIN;
+  struct Axis {
+    std::unique_ptr<double[]> rows;
+    std::unique_ptr<std::int64_t[]> tags;
+  };
+  void Reset(const std::array<double, 3>& key, std::size_t width) {
+    key_ = key;
+    width_ = width;
+    for (Axis& a : axes_) a = Axis{};
+  }
+  std::array<double, 3> key_{};  // field id, lattice, interval
+  std::size_t width_ = 0;
+  std::size_t span_ = 1024;  // slots a spatial axis, a power of two
+  std::array<Axis, 4> axes_;
+  std::size_t fills_ = 0;
+};
+
 // Implementations are immutable after construction and safe to share. Not copyable through the
 // interface; concrete fields are values.
 class WaveField {
@@ -108,6 +189,13 @@ class WaveField {
   // rates left zero; false (and `e` untouched) for a field that has no time rates.
   virtual bool ExpandToFirstOrderInTime(const Vec3& /*p_N*/, double /*t0*/, WaveExpansionInTime* /*e*/) const {
     return false;
+  }
+  // ExpandToFirstOrderInTime at a lattice point, from rows its lattice's points share (memoised in
+  // `rows`): the same expansion to round-off, a function of the point alone. By default
+  // ExpandToFirstOrderInTime.
+  virtual bool ExpandToFirstOrderInTimeOnLattice(const LatticePoint& point, LatticeRows& /*rows*/,
+                                                 WaveExpansionInTime* e) const {
+    return ExpandToFirstOrderInTime(point.p_N, point.t0, e);
   }
   // The factor the field is ramped in by at t: what WaveExpansionInTime::At takes.
   virtual double Ramp(double /*t*/) const { return 1.0; }

@@ -4,7 +4,8 @@
 // WaveExpansion). This loop is what irregular seas cost (bench/wave_run_bench.cpp, bench/chop_bench.cpp),
 // so it runs over a table of components laid out for SIMD: one kernel body (wave_sums_kernel.inl)
 // compiled for plain doubles and, where the CPU has AVX2 and FMA, for lanes of four components with
-// SLEEF's vector sin/cos and exp (chosen once, at the first call).
+// SLEEF's vector sin/cos and exp (chosen once, at the first call). On a lattice the sin/cos and exp
+// come from rows its points share instead (LatticePhasors), and only the sums' arithmetic is left.
 //
 // Plain pointers and doubles only: the AVX2 translation unit must not instantiate any inline function
 // (Eigen's, the standard library's) that the linker could then pick for code run on any CPU.
@@ -73,11 +74,24 @@ struct WaveGradientsInTime {
   double ztt, qtt;
 };
 
+// Per component, the factors of its terms at a point (x, y, z) of a lattice and a time t0 (each a
+// `size`-long row): the phasors e^{-i k cos(b) x} (x_re, x_im), e^{-i k sin(b) y} (y_re, y_im) and
+// e^{i (w t0 + phase)} (t_re, t_im), whose product is e^{i theta}, and the decay e^{-k z}. A lattice's
+// points share their rows along each axis (LatticeRow), which is what makes them cheap.
+struct LatticePhasors {
+  const double *x_re, *x_im, *y_re, *y_im, *t_re, *t_im, *decay;
+};
+
 // At NED point (x, y, z) and time t, without the ramp.
 WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradients SumGradients(const ComponentArrays& c, double x, double y, double z, double t);
 WaveSumsInTime SumComponentsInTime(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradientsInTime SumGradientsInTime(const ComponentArrays& c, double x, double y, double z, double t);
+// SumGradientsInTime from the factors at a lattice point (the same sums to round-off).
+WaveGradientsInTime SumGradientsInTimeOnLattice(const ComponentArrays& c, const LatticePhasors& p);
+// Row `axis` of LatticePhasors at coordinate s: 0 x_re and x_im at x = s, 1 y_re and y_im at y = s, 2
+// t_re and t_im at t0 = s, 3 decay (into re; im unused) at z = s.
+void LatticeRow(const ComponentArrays& c, int axis, double s, double* re, double* im);
 // The elevation zeta at (x_j, y_j) and the dynamic head q at (x_j, y_j, z_j) of n points, without the
 // ramp: what the hull pressure needs at every vertex in seas too short for expansions.
 void SumHeads(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n, double t,
@@ -96,6 +110,10 @@ WaveSumsInTime SumComponentsInTimeScalar(const ComponentArrays& c, double x, dou
 WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradientsInTime SumGradientsInTimeScalar(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t);
+WaveGradientsInTime SumGradientsInTimeOnLatticeScalar(const ComponentArrays& c, const LatticePhasors& p);
+WaveGradientsInTime SumGradientsInTimeOnLatticeAvx2(const ComponentArrays& c, const LatticePhasors& p);
+void LatticeRowScalar(const ComponentArrays& c, int axis, double s, double* re, double* im);
+void LatticeRowAvx2(const ComponentArrays& c, int axis, double s, double* re, double* im);
 void SumHeadsScalar(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
                     double t, double* zeta, double* q);
 void SumHeadsAvx2(const ComponentArrays& c, const double* x, const double* y, const double* z, std::size_t n,
