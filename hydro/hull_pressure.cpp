@@ -162,6 +162,7 @@ HullPressureIntegrator::Cluster HullPressureIntegrator::MakeCluster(std::size_t 
   c.end = end;
   c.centre = 0.5 * (box_lo + box_hi);
   c.half = 0.5 * (box_hi - box_lo);
+  c.radius = c.half.norm();
   c.sums = sums;
   return c;
 }
@@ -388,7 +389,7 @@ HullPressureIntegrator::WetSums& HullPressureIntegrator::WetSums::operator-=(con
 
 // Inline: called per box in the hot loops below (bench/chop_bench.cpp).
 inline bool HullPressureIntegrator::OutOfReach(const Cluster& c, const Pose& pose, double reach) {
-  return (pose.R_NB * c.centre + pose.p_NB_N).z() + c.half.norm() + reach <= 0;
+  return pose.R_NB.row(2).dot(c.centre) + pose.p_NB_N.z() + c.radius + reach <= 0;
 }
 
 inline int HullPressureIntegrator::Classify(const Cluster& c, const LinearField& depth, double margin) {
@@ -591,7 +592,7 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
       bool dry = OutOfReach(box, pose, crest);
       if (!dry && ReuseLattice() > 0) {
         const Vec3 centre_N = pose.R_NB * box.centre + pose.p_NB_N;
-        if (centre_N.z() < box.half.norm()) {
+        if (centre_N.z() < box.radius) {
           crest = CrestNear(g, centre_N, waves, t, scratch.crests[g]);
           dry = OutOfReach(box, pose, crest);
         }
@@ -614,7 +615,7 @@ void HullPressureIntegrator::SetReuse(double lattice, double interval) {
   reuse_grid_ = lattice > 0 ? CellGrid(lattice, interval) : CellGrid();
   crest_grid_ = lattice > 0 ? CellGrid(kCrestLatticePerReuse * lattice, kCrestIntervalPerReuse * interval) : CellGrid();
   double radius = 0;
-  for (const Cluster& g : groups_) radius = std::max(radius, g.centre.norm() + g.half.norm());
+  for (const Cluster& g : groups_) radius = std::max(radius, g.centre.norm() + g.radius);
   lattice_span_ = lattice > 0 ? static_cast<std::size_t>(2 * radius / lattice) + 3 : 0;
 }
 
@@ -647,7 +648,7 @@ double HullPressureIntegrator::CrestNear(std::size_t group, const Vec3& centre_N
   // The box is within |half| of its centre, the centre within half a cell's diagonal of the cell's
   // point horizontally (the cell's height does not matter: it is not in the key).
   const ReuseCell cell = CellOf(centre_N, t, crest_grid_);
-  const double radius = groups_[group].half.norm() + kHalfDiagonalPerLattice2D * crest_grid_.lattice;
+  const double radius = groups_[group].radius + kHalfDiagonalPerLattice2D * crest_grid_.lattice;
   const auto& i = cell.index;
   const auto& j = crest.cell;
   if (i[0] == j[0] && i[1] == j[1] && i[3] == j[3] && crest.field == waves.Id() && crest.radius == radius &&
@@ -962,6 +963,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
   // The exact field and its gradient at a box's centre (with reuse, from its lattice point's space-time
   // expansion, memoised in its slot of `scratch.reused_clusters`: the cluster's, or after them the
   // group's), for seas whose shortest waves are short for the hull's groups.
+  const double ramp = waves.Ramp(t);  // once a group, not a cluster: a virtual call
   const auto exact_at = [&](const Vec3& centre_B, std::size_t slot) {
     ++stats.wave_expansions;
     const Vec3 at = pose.R_NB * centre_B + pose.p_NB_N;
@@ -972,7 +974,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
                 {cell.point, cell.t0, cell.index, reuse_grid_.lattice, reuse_grid_.interval}, scratch.lattice_rows, e);
           })) {
         const WaveExpansionInTime& reused = scratch.reused_clusters[slot].expansion;
-        return Linearise(reused.FirstOrderAt(t, waves.Ramp(t), at), at, centre_B, pose);
+        return Linearise(reused.FirstOrderAt(t, ramp, at), at, centre_B, pose);
       }
     }
     ++stats.fresh_expansions;

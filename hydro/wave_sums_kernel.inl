@@ -6,10 +6,17 @@
 // the head is q = a cos(theta) ch(z) and the velocity a w (cs(z) cos(theta) along b, -ss(z) sin(theta)
 // down), with the depth profiles of linear_waves.hpp written with decaying exponentials (linear_waves.cpp).
 
-// The 22 sums of SumComponentsWith, one vector of lanes each (SumGradientsWith reads seven of them).
+// The 22 sums of SumComponentsWith, one vector of lanes each.
 template <class V>
 struct LaneSums {
   V z, zx, zy, zxx, zxy, zyy, q, qx, qy, qz, qxx, qxy, qyy, qxz, qyz, qzz, u, v, w, ut, vt, wt;
+};
+
+// The seven of them the first-order kernels sum (SumGradientsWith): on their own, so that the
+// accumulators of the sums and their rates stay in registers.
+template <class V>
+struct LaneGradients {
+  V z, zx, zy, q, qx, qy, qz;
 };
 
 // The phase theta of components [i, i + kWidth) at (X, Y) and time T.
@@ -38,9 +45,9 @@ template <bool kDeep, class V, class M>
 // the elevation, the head and their gradients, and with kSecondOrder their Hessians and the orbital
 // velocity and its rate as well. Every term is linear in the phasor, so the same terms of its time
 // rate (-w sin theta, w cos theta) are the sums' time rates.
-template <bool kSecondOrder, class V, class M>
+template <bool kSecondOrder, class V, class M, class Sums>
 [[gnu::always_inline]] inline void AddTerms(const ComponentArrays& c, std::size_t i, V a, V cb, V sb, V co, V si, V ch,
-                                            V sh, V cs, V ss, LaneSums<V>& s) {
+                                            V sh, V cs, V ss, Sums& s) {
   // zeta = a cos(theta): gradient a k dir sin(theta), Hessian -a k^2 dir dir^T cos(theta).
   // q = a cos(theta) ch(z), d ch/dz = -k sh, d sh/dz = -k ch.
   const V ak = M::Load(c.ak + i);
@@ -85,9 +92,9 @@ struct LaneSecondRates {
 
 // Components [begin, end) into the lane sums (AddTerms); with kRates their time rates into `rates` and
 // the second rates of zeta and q into `second` as well.
-template <bool kDeep, bool kSecondOrder, bool kRates, class V, class M>
+template <bool kDeep, bool kSecondOrder, bool kRates, class V, class M, class Sums>
 [[gnu::always_inline]] inline void AddComponents(const ComponentArrays& c, std::size_t begin, std::size_t end, V X,
-                                                 V Y, V Z, V T, LaneSums<V>& s, LaneSums<V>* rates = nullptr,
+                                                 V Y, V Z, V T, Sums& s, Sums* rates = nullptr,
                                                  LaneSecondRates<V>* second = nullptr) {
   for (std::size_t i = begin; i < end; i += M::kWidth) {
     const V a = M::Load(c.a + i), k = M::Load(c.k + i);
@@ -114,10 +121,16 @@ LaneSums<V> ZeroLaneSums() {
           zero, zero, zero, zero, zero, zero, zero, zero, zero, zero, zero};
 }
 
+template <class V, class M>
+LaneGradients<V> ZeroLaneGradients() {
+  const V zero = M::Broadcast(0.0);
+  return {zero, zero, zero, zero, zero, zero, zero};
+}
+
 // All components, the finite-depth lanes and then the deep ones (AddComponents).
-template <bool kSecondOrder, bool kRates, class V, class M>
-void AddAllComponents(const ComponentArrays& c, double x, double y, double zp, double t, LaneSums<V>& s,
-                      LaneSums<V>* rates = nullptr, LaneSecondRates<V>* second = nullptr) {
+template <bool kSecondOrder, bool kRates, class V, class M, class Sums>
+void AddAllComponents(const ComponentArrays& c, double x, double y, double zp, double t, Sums& s,
+                      Sums* rates = nullptr, LaneSecondRates<V>* second = nullptr) {
   const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
   AddComponents<false, kSecondOrder, kRates, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s, rates, second);
   AddComponents<true, kSecondOrder, kRates, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s, rates, second);
@@ -132,7 +145,7 @@ WaveSums Reduce(const LaneSums<V>& s) {
 }
 
 template <class V, class M>
-WaveGradients ReduceGradients(const LaneSums<V>& s) {
+WaveGradients ReduceGradients(const LaneGradients<V>& s) {
   return {M::Sum(s.z), M::Sum(s.zx), M::Sum(s.zy), M::Sum(s.q), M::Sum(s.qx), M::Sum(s.qy), M::Sum(s.qz)};
 }
 
@@ -155,7 +168,7 @@ WaveSumsInTime SumComponentsInTimeWith(const ComponentArrays& c, double x, doubl
 // zeta and q with their gradients alone: the first-order model of the per-cluster fallback.
 template <class V, class M>
 WaveGradients SumGradientsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
-  LaneSums<V> s = ZeroLaneSums<V, M>();
+  LaneGradients<V> s = ZeroLaneGradients<V, M>();
   AddAllComponents<false, false, V, M>(c, x, y, zp, t, s);
   return ReduceGradients<V, M>(s);
 }
@@ -163,7 +176,7 @@ WaveGradients SumGradientsWith(const ComponentArrays& c, double x, double y, dou
 // The same with their time rates (SumGradientsInTime).
 template <class V, class M>
 WaveGradientsInTime SumGradientsInTimeWith(const ComponentArrays& c, double x, double y, double zp, double t) {
-  LaneSums<V> s = ZeroLaneSums<V, M>(), rates = s;
+  LaneGradients<V> s = ZeroLaneGradients<V, M>(), rates = s;
   LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
   AddAllComponents<false, true, V, M>(c, x, y, zp, t, s, &rates, &second);
   return {ReduceGradients<V, M>(s), ReduceGradients<V, M>(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
@@ -174,8 +187,8 @@ WaveGradientsInTime SumGradientsInTimeWith(const ComponentArrays& c, double x, d
 // point takes no sin, cos or exp of its own.
 template <bool kDeep, class V, class M>
 [[gnu::always_inline]] inline void AddLatticeComponents(const ComponentArrays& c, const LatticePhasors& p,
-                                                        std::size_t begin, std::size_t end, LaneSums<V>& s,
-                                                        LaneSums<V>& rates, LaneSecondRates<V>& second) {
+                                                        std::size_t begin, std::size_t end, LaneGradients<V>& s,
+                                                        LaneGradients<V>& rates, LaneSecondRates<V>& second) {
   for (std::size_t i = begin; i < end; i += M::kWidth) {
     const V xr = M::Load(p.x_re + i), xi = M::Load(p.x_im + i), yr = M::Load(p.y_re + i), yi = M::Load(p.y_im + i);
     const V tr = M::Load(p.t_re + i), ti = M::Load(p.t_im + i);
@@ -194,7 +207,7 @@ template <bool kDeep, class V, class M>
 
 template <class V, class M>
 WaveGradientsInTime SumGradientsInTimeOnLatticeWith(const ComponentArrays& c, const LatticePhasors& p) {
-  LaneSums<V> s = ZeroLaneSums<V, M>(), rates = s;
+  LaneGradients<V> s = ZeroLaneGradients<V, M>(), rates = s;
   LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
   AddLatticeComponents<false, V, M>(c, p, 0, c.deep_begin, s, rates, second);
   AddLatticeComponents<true, V, M>(c, p, c.deep_begin, c.size, s, rates, second);

@@ -247,6 +247,7 @@ class HullPressureIntegrator {
     std::size_t begin = 0, end = 0;  // range in triangles_ (level 0) or clusters_ (level 1)
     Vec3 centre = Vec3::Zero();       // [m]
     Vec3 half = Vec3::Zero();         // [m] half sizes
+    double radius = 0;                // [m] |half|: how far the box reaches from its centre
     WetSums sums;
   };
   // What waves add to a wholly wet set for a quadratic head: per pair ab of (xx, yy, zz, xy, xz, yz),
