@@ -691,7 +691,7 @@ bool HullPressureIntegrator::Recall(Scratch::Reused& reused, const WaveField& wa
 
 WaveExpansion HullPressureIntegrator::ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at,
                                                     const WaveField& waves, double t, Scratch::Reused* reused,
-                                                    PressureStats& stats) const {
+                                                    LatticeRows* rows, PressureStats& stats) const {
   ++stats.wave_expansions;
   if (reused) {
     const ReuseCell cell = CellOf(at, t);
@@ -699,7 +699,8 @@ WaveExpansion HullPressureIntegrator::ExpandStation(const DetailLevel& level, st
     // within half a diagonal of it.
     const ComponentBand band{level.begin, level.end, cell.point.z() - level.radius[s] - ReuseReach()};
     if (Recall(*reused, waves, cell, band, false, stats, [&](WaveExpansionInTime* e) {
-          return waves.ExpandBandInTime(cell.point, cell.t0, band, e);
+          return waves.ExpandBandInTimeOnLattice(
+              {cell.point, cell.t0, cell.index, reuse_grid_.lattice, reuse_grid_.interval}, band, *rows, e);
         })) {
       return reused->expansion.At(t, waves.Ramp(t));
     }
@@ -728,7 +729,10 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
                                               Scratch& scratch, PressureStats& stats) const {
   std::vector<StationModel>& models = scratch.models;
   models.resize(levels_.back().offset + levels_.back().stations.size());
-  if (ReuseLattice() > 0) scratch.reused.resize(models.size());
+  if (ReuseLattice() > 0) {
+    scratch.reused.resize(models.size());
+    scratch.lattice_rows.SetSpan(lattice_span_);
+  }
   const Mat3& R = pose.R_NB;
   const Eigen::Matrix<double, 2, 3> horizontal = R.topRows<2>();
   for (const DetailLevel& level : levels_) {
@@ -745,7 +749,8 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
         continue;
       }
       Scratch::Reused* memo = ReuseLattice() > 0 ? &scratch.reused[level.offset + s] : nullptr;
-      const WaveExpansion e = ExpandStation(level, s, at, waves, t, memo, stats);
+      LatticeRows* rows = memo ? &scratch.lattice_rows : nullptr;
+      const WaveExpansion e = ExpandStation(level, s, at, waves, t, memo, rows, stats);
       // The expansion about its origin o (the station, or its lattice point) as quadratics in body
       // coordinates r, at NED point R r + p:
       // f(r) = f(o) + grad f . (R r + delta) + (R r + delta)^T H (R r + delta) / 2, delta = p - o.

@@ -293,8 +293,7 @@ bool LinearWaveField::ExpandToFirstOrderInTime(const Vec3& p, double t0, WaveExp
   return true;
 }
 
-bool LinearWaveField::ExpandToFirstOrderInTimeOnLattice(const LatticePoint& point, LatticeRows& rows,
-                                                        WaveExpansionInTime* e) const {
+detail::LatticePhasors LinearWaveField::PhasorsAt(const LatticePoint& point, LatticeRows& rows) const {
   const detail::ComponentArrays arrays = table_.View();
   // The field's id as a double is exact below 2^53 fields.
   const std::array<double, 3> key{static_cast<double>(Id()), point.lattice, point.interval};
@@ -307,8 +306,24 @@ bool LinearWaveField::ExpandToFirstOrderInTimeOnLattice(const LatticePoint& poin
     });
   }
   const std::size_t n = arrays.size;
-  const detail::LatticePhasors phasors{row[0], row[0] + n, row[1], row[1] + n, row[2], row[2] + n, row[3]};
-  const detail::WaveGradientsInTime s = detail::SumGradientsInTimeOnLattice(arrays, phasors);
+  return {row[0], row[0] + n, row[1], row[1] + n, row[2], row[2] + n, row[3]};
+}
+
+bool LinearWaveField::ExpandBandInTimeOnLattice(const LatticePoint& point, const ComponentBand& band,
+                                                LatticeRows& rows, WaveExpansionInTime* e) const {
+  detail::ComponentArrays arrays{};
+  if (!BandTable(band, &arrays)) return ExpandBandInTime(point.p_N, point.t0, band, e);  // a still field
+  // The band's first component: the slice's offset into the table.
+  const auto begin = static_cast<std::size_t>(arrays.a - table_.View().a);
+  const detail::WaveSumsInTime s = detail::SumComponentsInTimeOnLattice(arrays, PhasorsAt(point, rows).From(begin));
+  *e = InTime(point.t0, SecondOrderExpansion(point.p_N, s.at, 1.0), SecondOrderExpansion(point.p_N, s.rate, 1.0),
+              s.ztt, s.qtt);
+  return true;
+}
+
+bool LinearWaveField::ExpandToFirstOrderInTimeOnLattice(const LatticePoint& point, LatticeRows& rows,
+                                                        WaveExpansionInTime* e) const {
+  const detail::WaveGradientsInTime s = detail::SumGradientsInTimeOnLattice(table_.View(), PhasorsAt(point, rows));
   *e = InTime(point.t0, FirstOrderExpansion(point.p_N, s.at, 1.0), FirstOrderExpansion(point.p_N, s.rate, 1.0),
               s.ztt, s.qtt);
   return true;

@@ -79,6 +79,10 @@ WaveGradientsInTime SumGradientsInTimeScalar(const ComponentArrays& c, double x,
   return SumGradientsInTimeWith<double, ScalarMath>(c, x, y, z, t);
 }
 
+WaveSumsInTime SumComponentsInTimeOnLatticeScalar(const ComponentArrays& c, const LatticePhasors& p) {
+  return SumComponentsInTimeOnLatticeWith<double, ScalarMath>(c, p);
+}
+
 WaveGradientsInTime SumGradientsInTimeOnLatticeScalar(const ComponentArrays& c, const LatticePhasors& p) {
   return SumGradientsInTimeOnLatticeWith<double, ScalarMath>(c, p);
 }
@@ -110,6 +114,9 @@ WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, doubl
 }
 WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t) {
   return SumGradientsInTimeScalar(c, x, y, z, t);
+}
+WaveSumsInTime SumComponentsInTimeOnLatticeAvx2(const ComponentArrays& c, const LatticePhasors& p) {
+  return SumComponentsInTimeOnLatticeScalar(c, p);
 }
 WaveGradientsInTime SumGradientsInTimeOnLatticeAvx2(const ComponentArrays& c, const LatticePhasors& p) {
   return SumGradientsInTimeOnLatticeScalar(c, p);
@@ -146,6 +153,10 @@ WaveSumsInTime SumComponentsInTime(const ComponentArrays& c, double x, double y,
 
 WaveGradientsInTime SumGradientsInTime(const ComponentArrays& c, double x, double y, double z, double t) {
   return HaveSimdWaveSums() ? SumGradientsInTimeAvx2(c, x, y, z, t) : SumGradientsInTimeScalar(c, x, y, z, t);
+}
+
+WaveSumsInTime SumComponentsInTimeOnLattice(const ComponentArrays& c, const LatticePhasors& p) {
+  return HaveSimdWaveSums() ? SumComponentsInTimeOnLatticeAvx2(c, p) : SumComponentsInTimeOnLatticeScalar(c, p);
 }
 
 WaveGradientsInTime SumGradientsInTimeOnLattice(const ComponentArrays& c, const LatticePhasors& p) {

@@ -59,6 +59,10 @@ WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, d
   return SumGradientsInTimeWith<__m256d, Avx2Math>(c, x, y, z, t);
 }
 
+WaveSumsInTime SumComponentsInTimeOnLatticeAvx2(const ComponentArrays& c, const LatticePhasors& p) {
+  return SumComponentsInTimeOnLatticeWith<__m256d, Avx2Math>(c, p);
+}
+
 WaveGradientsInTime SumGradientsInTimeOnLatticeAvx2(const ComponentArrays& c, const LatticePhasors& p) {
   return SumGradientsInTimeOnLatticeWith<__m256d, Avx2Math>(c, p);
 }

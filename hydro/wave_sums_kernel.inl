@@ -90,19 +90,45 @@ struct LaneSecondRates {
   V ztt, qtt;
 };
 
+// Where a lane's phasor (cos theta, sin theta) and decay e^{-kz} come from: computed at a point (X,
+// Y, Z) and time T, or (OnLattice) taken from the rows of a lattice point (LatticePhasors), where the
+// phasor of theta is the product of the point's horizontal ones and its time's.
+template <class V, class M>
+struct AtPoint {
+  V X, Y, Z, T;
+  [[gnu::always_inline]] void operator()(const ComponentArrays& c, std::size_t i, V* co, V* si, V* ea) const {
+    const V k = M::Load(c.k + i);
+    M::SinCos(Phase<V, M>(c, i, k, M::Load(c.cb + i), M::Load(c.sb + i), X, Y, T), si, co);
+    *ea = M::Exp(-(k * Z));
+  }
+};
+
+template <class V, class M>
+struct OnLattice {
+  LatticePhasors p;
+  [[gnu::always_inline]] void operator()(const ComponentArrays&, std::size_t i, V* co, V* si, V* ea) const {
+    const V xr = M::Load(p.x_re + i), xi = M::Load(p.x_im + i), yr = M::Load(p.y_re + i), yi = M::Load(p.y_im + i);
+    const V tr = M::Load(p.t_re + i), ti = M::Load(p.t_im + i);
+    const V sr = xr * yr - xi * yi, sim = xr * yi + xi * yr;
+    *co = tr * sr - ti * sim;
+    *si = ti * sr + tr * sim;
+    *ea = M::Load(p.decay + i);
+  }
+};
+
 // Components [begin, end) into the lane sums (AddTerms); with kRates their time rates into `rates` and
 // the second rates of zeta and q into `second` as well.
-template <bool kDeep, bool kSecondOrder, bool kRates, class V, class M, class Sums>
-[[gnu::always_inline]] inline void AddComponents(const ComponentArrays& c, std::size_t begin, std::size_t end, V X,
-                                                 V Y, V Z, V T, Sums& s, Sums* rates = nullptr,
+template <bool kDeep, bool kSecondOrder, bool kRates, class V, class M, class Sums, class Source>
+[[gnu::always_inline]] inline void AddComponents(const ComponentArrays& c, std::size_t begin, std::size_t end,
+                                                 const Source& source, Sums& s, Sums* rates = nullptr,
                                                  LaneSecondRates<V>* second = nullptr) {
   for (std::size_t i = begin; i < end; i += M::kWidth) {
-    const V a = M::Load(c.a + i), k = M::Load(c.k + i);
+    const V a = M::Load(c.a + i);
     const V cb = M::Load(c.cb + i), sb = M::Load(c.sb + i);
-    V si, co;
-    M::SinCos(Phase<V, M>(c, i, k, cb, sb, X, Y, T), &si, &co);
+    V si, co, ea;
+    source(c, i, &co, &si, &ea);
     V ch, sh, cs, ss;
-    Profiles<kDeep, V, M>(c, i, M::Exp(-(k * Z)), &ch, &sh, &cs, &ss);
+    Profiles<kDeep, V, M>(c, i, ea, &ch, &sh, &cs, &ss);
     AddTerms<kSecondOrder, V, M>(c, i, a, cb, sb, co, si, ch, sh, cs, ss, s);
     if constexpr (kRates) {
       const V w = M::Load(c.omega + i);
@@ -127,13 +153,18 @@ LaneGradients<V> ZeroLaneGradients() {
   return {zero, zero, zero, zero, zero, zero, zero};
 }
 
-// All components, the finite-depth lanes and then the deep ones (AddComponents).
-template <bool kSecondOrder, bool kRates, class V, class M, class Sums>
-void AddAllComponents(const ComponentArrays& c, double x, double y, double zp, double t, Sums& s,
-                      Sums* rates = nullptr, LaneSecondRates<V>* second = nullptr) {
-  const V X = M::Broadcast(x), Y = M::Broadcast(y), Z = M::Broadcast(zp), T = M::Broadcast(t);
-  AddComponents<false, kSecondOrder, kRates, V, M>(c, 0, c.deep_begin, X, Y, Z, T, s, rates, second);
-  AddComponents<true, kSecondOrder, kRates, V, M>(c, c.deep_begin, c.size, X, Y, Z, T, s, rates, second);
+// All components, the finite-depth lanes and then the deep ones (AddComponents), from `source`.
+template <bool kSecondOrder, bool kRates, class V, class M, class Sums, class Source>
+void AddAllComponents(const ComponentArrays& c, const Source& source, Sums& s, Sums* rates = nullptr,
+                      LaneSecondRates<V>* second = nullptr) {
+  AddComponents<false, kSecondOrder, kRates, V, M>(c, 0, c.deep_begin, source, s, rates, second);
+  AddComponents<true, kSecondOrder, kRates, V, M>(c, c.deep_begin, c.size, source, s, rates, second);
+}
+
+// At the point (x, y, zp) and time t.
+template <class V, class M>
+AtPoint<V, M> At(double x, double y, double zp, double t) {
+  return {M::Broadcast(x), M::Broadcast(y), M::Broadcast(zp), M::Broadcast(t)};
 }
 
 template <class V, class M>
@@ -152,66 +183,55 @@ WaveGradients ReduceGradients(const LaneGradients<V>& s) {
 template <class V, class M>
 WaveSums SumComponentsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
   LaneSums<V> s = ZeroLaneSums<V, M>();
-  AddAllComponents<true, false, V, M>(c, x, y, zp, t, s);
+  AddAllComponents<true, false, V, M>(c, At<V, M>(x, y, zp, t), s);
   return Reduce<V, M>(s);
 }
 
-// The sums and their time rates (SumComponentsInTime).
-template <class V, class M>
-WaveSumsInTime SumComponentsInTimeWith(const ComponentArrays& c, double x, double y, double zp, double t) {
+// The sums and their time rates (SumComponentsInTime), from `source`.
+template <class V, class M, class Source>
+WaveSumsInTime SumComponentsInTimeFrom(const ComponentArrays& c, const Source& source) {
   LaneSums<V> s = ZeroLaneSums<V, M>(), rates = s;
   LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
-  AddAllComponents<true, true, V, M>(c, x, y, zp, t, s, &rates, &second);
+  AddAllComponents<true, true, V, M>(c, source, s, &rates, &second);
   return {Reduce<V, M>(s), Reduce<V, M>(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
+}
+
+template <class V, class M>
+WaveSumsInTime SumComponentsInTimeWith(const ComponentArrays& c, double x, double y, double zp, double t) {
+  return SumComponentsInTimeFrom<V, M>(c, At<V, M>(x, y, zp, t));
 }
 
 // zeta and q with their gradients alone: the first-order model of the per-cluster fallback.
 template <class V, class M>
 WaveGradients SumGradientsWith(const ComponentArrays& c, double x, double y, double zp, double t) {
   LaneGradients<V> s = ZeroLaneGradients<V, M>();
-  AddAllComponents<false, false, V, M>(c, x, y, zp, t, s);
+  AddAllComponents<false, false, V, M>(c, At<V, M>(x, y, zp, t), s);
   return ReduceGradients<V, M>(s);
 }
 
-// The same with their time rates (SumGradientsInTime).
-template <class V, class M>
-WaveGradientsInTime SumGradientsInTimeWith(const ComponentArrays& c, double x, double y, double zp, double t) {
+// The same with their time rates (SumGradientsInTime), from `source`.
+template <class V, class M, class Source>
+WaveGradientsInTime SumGradientsInTimeFrom(const ComponentArrays& c, const Source& source) {
   LaneGradients<V> s = ZeroLaneGradients<V, M>(), rates = s;
   LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
-  AddAllComponents<false, true, V, M>(c, x, y, zp, t, s, &rates, &second);
+  AddAllComponents<false, true, V, M>(c, source, s, &rates, &second);
   return {ReduceGradients<V, M>(s), ReduceGradients<V, M>(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
 }
 
-// The same at a lattice point from the components' phasors there (LatticePhasors): the phasor of
-// theta is the product of the point's horizontal ones and the time's, and e^{-kz} is tabulated, so a
-// point takes no sin, cos or exp of its own.
-template <bool kDeep, class V, class M>
-[[gnu::always_inline]] inline void AddLatticeComponents(const ComponentArrays& c, const LatticePhasors& p,
-                                                        std::size_t begin, std::size_t end, LaneGradients<V>& s,
-                                                        LaneGradients<V>& rates, LaneSecondRates<V>& second) {
-  for (std::size_t i = begin; i < end; i += M::kWidth) {
-    const V xr = M::Load(p.x_re + i), xi = M::Load(p.x_im + i), yr = M::Load(p.y_re + i), yi = M::Load(p.y_im + i);
-    const V tr = M::Load(p.t_re + i), ti = M::Load(p.t_im + i);
-    const V sr = xr * yr - xi * yi, sim = xr * yi + xi * yr;
-    const V co = tr * sr - ti * sim, si = ti * sr + tr * sim;
-    V ch, sh, cs, ss;
-    Profiles<kDeep, V, M>(c, i, M::Load(p.decay + i), &ch, &sh, &cs, &ss);
-    const V a = M::Load(c.a + i), cb = M::Load(c.cb + i), sb = M::Load(c.sb + i), w = M::Load(c.omega + i);
-    AddTerms<false, V, M>(c, i, a, cb, sb, co, si, ch, sh, cs, ss, s);
-    AddTerms<false, V, M>(c, i, a, cb, sb, -(w * si), w * co, ch, sh, cs, ss, rates);
-    const V aww_co = M::Load(c.aww + i) * co;
-    second.ztt -= aww_co;
-    second.qtt -= aww_co * ch;
-  }
+template <class V, class M>
+WaveGradientsInTime SumGradientsInTimeWith(const ComponentArrays& c, double x, double y, double zp, double t) {
+  return SumGradientsInTimeFrom<V, M>(c, At<V, M>(x, y, zp, t));
+}
+
+// The same two at a lattice point, from its rows: no sin, cos or exp of its own.
+template <class V, class M>
+WaveSumsInTime SumComponentsInTimeOnLatticeWith(const ComponentArrays& c, const LatticePhasors& p) {
+  return SumComponentsInTimeFrom<V, M>(c, OnLattice<V, M>{p});
 }
 
 template <class V, class M>
 WaveGradientsInTime SumGradientsInTimeOnLatticeWith(const ComponentArrays& c, const LatticePhasors& p) {
-  LaneGradients<V> s = ZeroLaneGradients<V, M>(), rates = s;
-  LaneSecondRates<V> second{M::Broadcast(0.0), M::Broadcast(0.0)};
-  AddLatticeComponents<false, V, M>(c, p, 0, c.deep_begin, s, rates, second);
-  AddLatticeComponents<true, V, M>(c, p, c.deep_begin, c.size, s, rates, second);
-  return {ReduceGradients<V, M>(s), ReduceGradients<V, M>(rates), M::Sum(second.ztt), M::Sum(second.qtt)};
+  return SumGradientsInTimeFrom<V, M>(c, OnLattice<V, M>{p});
 }
 
 // One row of LatticePhasors: per component, the phasor of -k cos(b) s (axis 0), -k sin(b) s (axis 1)

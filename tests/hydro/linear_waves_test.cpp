@@ -278,7 +278,8 @@ TEST(LinearWaves, LatticeExpansionIsThePointExpansionWhateverItsRowsHeld) {
   // round-off; bit for bit the same whether its rows were held, evicted by a point 1024 cells along
   // (the slots are direct-mapped, 1024 by default) or emptied by another field's, so the rows never
   // change a result; a point whose rows are all held fills none; and over a span of 2048 slots the two
-  // points keep their rows.
+  // points keep their rows. ExpandBandInTimeOnLattice (the stations') is ExpandBandInTime to round-off,
+  // for a band that starts past the first lane and loses its decayed components.
   const LinearWaveField sea(DrawSea(RiverChop(1.0), INFINITY, kG), INFINITY, 0.0);
   const LinearWaveField other(DrawSea(RiverChop(1.0, 5), INFINITY, kG), INFINITY, 0.0);
   const auto [k_max, w_max] = HighestWaveNumberAndFrequency(sea);
@@ -316,6 +317,15 @@ TEST(LinearWaves, LatticeExpansionIsThePointExpansionWhateverItsRowsHeld) {
   EXPECT_EQ(values(evicted), a);
   EXPECT_EQ(values(emptied), a);
   EXPECT_NE(values(unused), a);  // the other sea's rows were not this one's
+  const ComponentBand band{8, 48, 0.3};  // e^{-kz} below 1 % from k = 15 on, about the band's last 10
+  WaveExpansionInTime banded, banded_direct;
+  ASSERT_TRUE(sea.ExpandBandInTimeOnLattice(p, band, rows, &banded));
+  ASSERT_TRUE(sea.ExpandBandInTime(p.p_N, p.t0, band, &banded_direct));
+  const auto b = values(banded), bd = values(banded_direct);
+  for (std::size_t f = 0; f < b.size(); ++f) EXPECT_NEAR(b[f], bd[f], 1e-12 * amplitudes) << f;
+  EXPECT_NEAR(banded.at.head_hessian(0, 2), banded_direct.at.head_hessian(0, 2), 1e-12 * amplitudes * k_max);
+  EXPECT_NEAR(banded.acceleration_rate.x(), banded_direct.acceleration_rate.x(), 1e-12 * amplitudes * w_max * w_max);
+  EXPECT_NE(b, a);  // the band leaves components out
   rows.SetSpan(2048);
   ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, rows, &again));
   ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(far, rows, &unused));

@@ -110,11 +110,12 @@ TEST(WaveSums, SimdElevationBoundEqualsTheScalarOneToRoundOff) {
 }
 
 TEST(WaveSums, LatticeSumsAreThePointSumsToRoundOff) {
-  // SumGradientsInTimeOnLattice from the rows of a lattice point (LatticeRow) against
-  // SumGradientsInTime at the point itself, in both builds, for lane counts whole and not, in deep and
-  // finite depth, above and below the mean level, at indices either side of the origin: the product of
-  // the rows' phasors is the point's phasor to round-off of each row's phase (a few 1e-13 rad at the
-  // hundreds of radians of t of a few hundred seconds).
+  // SumGradientsInTimeOnLattice and SumComponentsInTimeOnLattice from the rows of a lattice point
+  // (LatticeRow) against SumGradientsInTime and SumComponentsInTime at the point itself, in both
+  // builds, for lane counts whole and not, in deep and finite depth, above and below the mean level, at
+  // indices either side of the origin: the product of the rows' phasors is the point's phasor to
+  // round-off of each row's phase (a few 1e-13 rad at the hundreds of radians of t of a few hundred
+  // seconds).
   std::mt19937_64 rng(6);
   std::uniform_int_distribution<std::int64_t> index(-3000, 3000);
   const double lattice = 0.0028, interval = 0.028;  // Tp 1 s chop's (ReuseFor)
@@ -157,6 +158,18 @@ TEST(WaveSums, LatticeSumsAreThePointSumsToRoundOff) {
             EXPECT_NEAR(found[f], expected[f], 1e-12 * scale) << "n " << n << " depth " << depth << " simd " << simd
                                                               << " sum " << f;
           }
+          const detail::WaveSumsInTime full = detail::SumComponentsInTimeScalar(arrays, x, y, z, t);
+          const detail::WaveSumsInTime full_on_lattice =
+              (simd ? detail::SumComponentsInTimeOnLatticeAvx2 : detail::SumComponentsInTimeOnLatticeScalar)(arrays,
+                                                                                                            phasors);
+          const auto at = Fields(full.at), rate = Fields(full.rate);
+          const auto at_lattice = Fields(full_on_lattice.at), rate_lattice = Fields(full_on_lattice.rate);
+          for (std::size_t f = 0; f < at.size(); ++f) {
+            EXPECT_NEAR(at_lattice[f], at[f], 1e-12 * scale) << "n " << n << " simd " << simd << " full sum " << f;
+            EXPECT_NEAR(rate_lattice[f], rate[f], 1e-12 * scale) << "n " << n << " simd " << simd << " full rate " << f;
+          }
+          EXPECT_NEAR(full_on_lattice.ztt, full.ztt, 1e-12 * scale);
+          EXPECT_NEAR(full_on_lattice.qtt, full.qtt, 1e-12 * scale);
         }
       }
     }

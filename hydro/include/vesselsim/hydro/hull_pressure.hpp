@@ -39,7 +39,10 @@
 //   nearest point of a lattice fixed in the world, at the middle of the interval of time it falls in;
 //   the steps that fall on the same point and interval reuse it, so a step sums the components only at
 //   the stations that moved to a new point or entered a new interval (one in ten at Tp 1.5 s, bench/
-//   chop_bench.cpp), and its result still depends on the pose and the time alone.
+//   chop_bench.cpp), and its result still depends on the pose and the time alone. Those sums take their
+//   sines, cosines and exponentials from rows the lattice's points share along each axis
+//   (WaveField::ExpandBandInTimeOnLattice, LatticeRows in Scratch): a point's phasor is the product of
+//   its x, y and time rows'.
 //   Seas too short even for one station per group, two fallbacks (sim/ ChooseFallback): the field
 //   linearised about every cluster's centre, sum a (k r)^2 / 2 (r the radius of the clusters a crest
 //   can reach), where that is within tolerance or the mesh is coarse for the waves; else the components
@@ -49,9 +52,7 @@
 //   Both skip what lies above the highest crest (MaxElevation, the sum of the amplitudes); with reuse
 //   the per-cluster mode also skips what lies above the crests near each group (MaxElevationNear over
 //   the group and a cell of space and time, CrestNear), far lower in a sea of many components. Its
-//   fresh expansions fall on the lattice too, so they take their sines, cosines and exponentials from
-//   rows the lattice's points share along each axis (WaveField::ExpandToFirstOrderInTimeOnLattice,
-//   LatticeRows in Scratch): a point's phasor is the product of its x, y and time rows'.
+//   fresh expansions take their rows from the same lattice (WaveField::ExpandToFirstOrderInTimeOnLattice).
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -147,7 +148,7 @@ class HullPressureIntegrator {
     };
     std::vector<Reused> reused;
     std::vector<Reused> reused_clusters;  // per-cluster mode: per cluster, then per group
-    LatticeRows lattice_rows;  // per-cluster mode: what its reuse cells' fresh expansions share
+    LatticeRows lattice_rows;  // with reuse: what the fresh expansions of its cells share
     // Per-cluster mode with reuse: per group, the highest crest near it (WaveField::MaxElevationNear)
     // over the cell of the crest lattice and interval its centre and time fall in (the cell's height
     // left out), and all that it is a function of besides: the field, the radius and the grid.
@@ -416,9 +417,9 @@ class HullPressureIntegrator {
   bool Recall(Scratch::Reused& reused, const WaveField& waves, const ReuseCell& cell, const ComponentBand& band,
               bool first_order, PressureStats& stats, const ExpandInTime& expand) const;
   // The expansion of one station of `level` at NED point `at` (with reuse, of its lattice point,
-  // memoised in `reused`; null without reuse).
+  // memoised in `reused`, its fresh sums from `rows`; both null without reuse).
   WaveExpansion ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at, const WaveField& waves, double t,
-                              Scratch::Reused* reused, PressureStats& stats) const;
+                              Scratch::Reused* reused, LatticeRows* rows, PressureStats& stats) const;
 };
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,

@@ -71,6 +71,8 @@ class LinearWaveField final : public WaveField {
   bool ExpandBandInTime(const Vec3& p_N, double t0, const ComponentBand& band, WaveExpansionInTime* e) const override;
   WaveExpansion ExpandToFirstOrder(const Vec3& p_N, double t) const override;
   bool ExpandToFirstOrderInTime(const Vec3& p_N, double t0, WaveExpansionInTime* e) const override;
+  bool ExpandBandInTimeOnLattice(const LatticePoint& point, const ComponentBand& band, LatticeRows& rows,
+                                 WaveExpansionInTime* e) const override;
   bool ExpandToFirstOrderInTimeOnLattice(const LatticePoint& point, LatticeRows& rows,
                                          WaveExpansionInTime* e) const override;
   void Heads(const double* x, const double* y, const double* z, std::size_t n, double t, double* zeta,
@@ -104,6 +106,8 @@ class LinearWaveField final : public WaveField {
   Profile DepthProfile(const WaveComponent& c, const Constants& k, double z) const;
   // The table's columns of a band, less its decayed components; false when none is left.
   bool BandTable(const ComponentBand& band, detail::ComponentArrays* arrays) const;
+  // The rows of every component at a lattice point (LatticeRows).
+  detail::LatticePhasors PhasorsAt(const LatticePoint& point, LatticeRows& rows) const;
   std::vector<WaveComponent> components_;
   std::vector<Constants> constants_;
   // The same components laid out for the SIMD sums of Expand (hydro/wave_sums.hpp).

@@ -190,9 +190,13 @@ class WaveField {
   virtual bool ExpandToFirstOrderInTime(const Vec3& /*p_N*/, double /*t0*/, WaveExpansionInTime* /*e*/) const {
     return false;
   }
-  // ExpandToFirstOrderInTime at a lattice point, from rows its lattice's points share (memoised in
-  // `rows`): the same expansion to round-off, a function of the point alone. By default
-  // ExpandToFirstOrderInTime.
+  // ExpandBandInTime and ExpandToFirstOrderInTime at a lattice point, from rows its lattice's points
+  // share (memoised in `rows`): the same expansions to round-off, functions of the point alone. By
+  // default ExpandBandInTime and ExpandToFirstOrderInTime.
+  virtual bool ExpandBandInTimeOnLattice(const LatticePoint& point, const ComponentBand& band, LatticeRows& /*rows*/,
+                                         WaveExpansionInTime* e) const {
+    return ExpandBandInTime(point.p_N, point.t0, band, e);
+  }
   virtual bool ExpandToFirstOrderInTimeOnLattice(const LatticePoint& point, LatticeRows& /*rows*/,
                                                  WaveExpansionInTime* e) const {
     return ExpandToFirstOrderInTime(point.p_N, point.t0, e);

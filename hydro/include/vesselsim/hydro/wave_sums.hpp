@@ -80,6 +80,10 @@ struct WaveGradientsInTime {
 // points share their rows along each axis (LatticeRow), which is what makes them cheap.
 struct LatticePhasors {
   const double *x_re, *x_im, *y_re, *y_im, *t_re, *t_im, *decay;
+  // From component `begin` on (a band's, ComponentArrays::Slice).
+  LatticePhasors From(std::size_t begin) const {
+    return {x_re + begin, x_im + begin, y_re + begin, y_im + begin, t_re + begin, t_im + begin, decay + begin};
+  }
 };
 
 // At NED point (x, y, z) and time t, without the ramp.
@@ -87,7 +91,9 @@ WaveSums SumComponents(const ComponentArrays& c, double x, double y, double z, d
 WaveGradients SumGradients(const ComponentArrays& c, double x, double y, double z, double t);
 WaveSumsInTime SumComponentsInTime(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradientsInTime SumGradientsInTime(const ComponentArrays& c, double x, double y, double z, double t);
-// SumGradientsInTime from the factors at a lattice point (the same sums to round-off).
+// SumComponentsInTime and SumGradientsInTime from the factors at a lattice point (the same sums to
+// round-off).
+WaveSumsInTime SumComponentsInTimeOnLattice(const ComponentArrays& c, const LatticePhasors& p);
 WaveGradientsInTime SumGradientsInTimeOnLattice(const ComponentArrays& c, const LatticePhasors& p);
 // Row `axis` of LatticePhasors at coordinate s: 0 x_re and x_im at x = s, 1 y_re and y_im at y = s, 2
 // t_re and t_im at t0 = s, 3 decay (into re; im unused) at z = s.
@@ -110,6 +116,8 @@ WaveSumsInTime SumComponentsInTimeScalar(const ComponentArrays& c, double x, dou
 WaveSumsInTime SumComponentsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradientsInTime SumGradientsInTimeScalar(const ComponentArrays& c, double x, double y, double z, double t);
 WaveGradientsInTime SumGradientsInTimeAvx2(const ComponentArrays& c, double x, double y, double z, double t);
+WaveSumsInTime SumComponentsInTimeOnLatticeScalar(const ComponentArrays& c, const LatticePhasors& p);
+WaveSumsInTime SumComponentsInTimeOnLatticeAvx2(const ComponentArrays& c, const LatticePhasors& p);
 WaveGradientsInTime SumGradientsInTimeOnLatticeScalar(const ComponentArrays& c, const LatticePhasors& p);
 WaveGradientsInTime SumGradientsInTimeOnLatticeAvx2(const ComponentArrays& c, const LatticePhasors& p);
 void LatticeRowScalar(const ComponentArrays& c, int axis, double s, double* re, double* im);
