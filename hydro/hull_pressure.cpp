@@ -616,7 +616,7 @@ void HullPressureIntegrator::SetReuse(double lattice, double interval) {
   crest_grid_ = lattice > 0 ? CellGrid(kCrestLatticePerReuse * lattice, kCrestIntervalPerReuse * interval) : CellGrid();
   double radius = 0;
   for (const Cluster& g : groups_) radius = std::max(radius, g.centre.norm() + g.radius);
-  lattice_span_ = lattice > 0 ? static_cast<std::size_t>(2 * radius / lattice) + 3 : 0;
+  lattice_span_ = lattice > 0 ? static_cast<std::size_t>(std::min(2 * radius / lattice, 1e9)) + 3 : 0;
 }
 
 // Inline: per station and per cluster every step (bench/chop_bench.cpp: 6 % of a Tp 1 s step out of line).
@@ -641,6 +641,10 @@ void HullPressureIntegrator::SetReuse(double lattice, double interval) {
 [[gnu::always_inline]] inline HullPressureIntegrator::ReuseCell HullPressureIntegrator::CellOf(const Vec3& at,
                                                                                          double t) const {
   return CellOf(at, t, reuse_grid_);
+}
+
+LatticePoint HullPressureIntegrator::PointOf(const ReuseCell& cell) const {
+  return {cell.point, cell.t0, cell.index, reuse_grid_.lattice, reuse_grid_.interval};
 }
 
 double HullPressureIntegrator::CrestNear(std::size_t group, const Vec3& centre_N, const WaveField& waves, double t,
@@ -699,8 +703,7 @@ WaveExpansion HullPressureIntegrator::ExpandStation(const DetailLevel& level, st
     // within half a diagonal of it.
     const ComponentBand band{level.begin, level.end, cell.point.z() - level.radius[s] - ReuseReach()};
     if (Recall(*reused, waves, cell, band, false, stats, [&](WaveExpansionInTime* e) {
-          return waves.ExpandBandInTimeOnLattice(
-              {cell.point, cell.t0, cell.index, reuse_grid_.lattice, reuse_grid_.interval}, band, *rows, e);
+          return waves.ExpandBandInTimeOnLattice(PointOf(cell), band, *rows, e);
         })) {
       return reused->expansion.At(t, waves.Ramp(t));
     }
@@ -975,8 +978,7 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const P
     if (ReuseLattice() > 0) {
       const ReuseCell cell = CellOf(at, t);
       if (Recall(scratch.reused_clusters[slot], waves, cell, ComponentBand{}, true, stats, [&](WaveExpansionInTime* e) {
-            return waves.ExpandToFirstOrderInTimeOnLattice(
-                {cell.point, cell.t0, cell.index, reuse_grid_.lattice, reuse_grid_.interval}, scratch.lattice_rows, e);
+            return waves.ExpandToFirstOrderInTimeOnLattice(PointOf(cell), scratch.lattice_rows, e);
           })) {
         const WaveExpansionInTime& reused = scratch.reused_clusters[slot].expansion;
         return Linearise(reused.FirstOrderAt(t, ramp, at), at, centre_B, pose);

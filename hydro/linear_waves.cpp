@@ -207,7 +207,8 @@ WaveExpansion FirstOrderExpansion(const Vec3& p, const Sums& s, double r) {
 
 WaveExpansion LinearWaveField::Expand(const Vec3& p, double t) const { return ExpandBand(p, t, ComponentBand{}); }
 
-bool LinearWaveField::BandTable(const ComponentBand& band, detail::ComponentArrays* arrays) const {
+bool LinearWaveField::BandTable(const ComponentBand& band, detail::ComponentArrays* arrays,
+                                std::size_t* band_begin) const {
   // The table in lanes: a band starts on a lane boundary and ends on one or with the components, and
   // the decayed components (the band's far end, k ascending) are dropped a lane at a time.
   const std::size_t lanes = detail::ComponentArrays::kLanes, n = components_.size();
@@ -225,6 +226,7 @@ bool LinearWaveField::BandTable(const ComponentBand& band, detail::ComponentArra
   }
   end = (end + lanes - 1) / lanes * lanes;  // at most the band's end, or the padding after the last
   *arrays = table_.View().Slice(begin, end);
+  if (band_begin) *band_begin = begin;
   return true;
 }
 
@@ -297,8 +299,14 @@ detail::LatticePhasors LinearWaveField::PhasorsAt(const LatticePoint& point, Lat
   const detail::ComponentArrays arrays = table_.View();
   // The field's id as a double is exact below 2^53 fields.
   const std::array<double, 3> key{static_cast<double>(Id()), point.lattice, point.interval};
-  const double coordinate[4] = {point.p_N.x(), point.p_N.y(), point.t0, point.p_N.z()};
   const std::size_t lattice_axis[4] = {0, 1, 3, 2};  // the rows' x, y, t, z in LatticePoint::index
+  // From the index alone, as the rows are tagged (the same bits as p_N and t0 of a point built as
+  // LatticePoint says).
+  double coordinate[4];
+  for (int axis = 0; axis < 4; ++axis) {
+    const double spacing = axis == 2 ? point.interval : point.lattice;
+    coordinate[axis] = spacing * static_cast<double>(point.index[lattice_axis[axis]]);
+  }
   const double* row[4];
   for (int axis = 0; axis < 4; ++axis) {
     row[axis] = rows.Row(key, arrays.size, axis, point.index[lattice_axis[axis]], [&](double* re, double* im) {
@@ -312,9 +320,8 @@ detail::LatticePhasors LinearWaveField::PhasorsAt(const LatticePoint& point, Lat
 bool LinearWaveField::ExpandBandInTimeOnLattice(const LatticePoint& point, const ComponentBand& band,
                                                 LatticeRows& rows, WaveExpansionInTime* e) const {
   detail::ComponentArrays arrays{};
-  if (!BandTable(band, &arrays)) return ExpandBandInTime(point.p_N, point.t0, band, e);  // a still field
-  // The band's first component: the slice's offset into the table.
-  const auto begin = static_cast<std::size_t>(arrays.a - table_.View().a);
+  std::size_t begin = 0;
+  if (!BandTable(band, &arrays, &begin)) return ExpandBandInTime(point.p_N, point.t0, band, e);  // a still field
   const detail::WaveSumsInTime s = detail::SumComponentsInTimeOnLattice(arrays, PhasorsAt(point, rows).From(begin));
   *e = InTime(point.t0, SecondOrderExpansion(point.p_N, s.at, 1.0), SecondOrderExpansion(point.p_N, s.rate, 1.0),
               s.ztt, s.qtt);

@@ -52,6 +52,10 @@ ComponentArrays ComponentTable::View() const {
           c + 9 * n,  c + 10 * n, c + 11 * n, c + 12 * n, n,         deep_begin_};
 }
 
+LatticePhasors LatticePhasors::From(std::size_t begin) const {
+  return {x_re + begin, x_im + begin, y_re + begin, y_im + begin, t_re + begin, t_im + begin, decay + begin};
+}
+
 ComponentArrays ComponentArrays::Slice(std::size_t begin, std::size_t end) const {
   ComponentArrays s = *this;
   for (const double** column : {&s.a, &s.omega, &s.phase, &s.k, &s.cb, &s.sb, &s.ak, &s.akk, &s.aw, &s.aww,

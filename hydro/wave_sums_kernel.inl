@@ -12,8 +12,8 @@ struct LaneSums {
   V z, zx, zy, zxx, zxy, zyy, q, qx, qy, qz, qxx, qxy, qyy, qxz, qyz, qzz, u, v, w, ut, vt, wt;
 };
 
-// The seven of them the first-order kernels sum (SumGradientsWith): on their own, so that the
-// accumulators of the sums and their rates stay in registers.
+// The seven of them the first-order kernels sum (SumGradientsWith, SumGradientsInTimeFrom): on their
+// own, so that the accumulators of the sums and their rates stay in registers.
 template <class V>
 struct LaneGradients {
   V z, zx, zy, q, qx, qy, qz;

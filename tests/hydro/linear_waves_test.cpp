@@ -278,8 +278,10 @@ TEST(LinearWaves, LatticeExpansionIsThePointExpansionWhateverItsRowsHeld) {
   // round-off; bit for bit the same whether its rows were held, evicted by a point 1024 cells along
   // (the slots are direct-mapped, 1024 by default) or emptied by another field's, so the rows never
   // change a result; a point whose rows are all held fills none; and over a span of 2048 slots the two
-  // points keep their rows. ExpandBandInTimeOnLattice (the stations') is ExpandBandInTime to round-off,
-  // for a band that starts past the first lane and loses its decayed components.
+  // points keep their rows; so through the time axis's two slots (three intervals in turn) and the z
+  // axis's eviction, and from a copy, which starts empty. ExpandBandInTimeOnLattice (the stations') is
+  // ExpandBandInTime to round-off, for a band that starts past the first lane and loses its decayed
+  // components.
   const LinearWaveField sea(DrawSea(RiverChop(1.0), INFINITY, kG), INFINITY, 0.0);
   const LinearWaveField other(DrawSea(RiverChop(1.0, 5), INFINITY, kG), INFINITY, 0.0);
   const auto [k_max, w_max] = HighestWaveNumberAndFrequency(sea);
@@ -333,6 +335,16 @@ TEST(LinearWaves, LatticeExpansionIsThePointExpansionWhateverItsRowsHeld) {
   ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, rows, &again));
   EXPECT_EQ(rows.Fills(), both);
   EXPECT_EQ(values(again), a);
+  for (const LatticePoint& q : {point(-37, 211, 12, 901), point(-37, 211, 12, 902), point(-37, 211, 12 + 2048, 900)}) {
+    ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(q, rows, &unused));
+  }
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, rows, &evicted));
+  EXPECT_EQ(values(evicted), a);
+  LatticeRows copy = rows;
+  EXPECT_EQ(copy.Fills(), 0u);
+  ASSERT_TRUE(sea.ExpandToFirstOrderInTimeOnLattice(p, copy, &emptied));
+  EXPECT_EQ(copy.Fills(), 4u);
+  EXPECT_EQ(values(emptied), a);
 }
 
 TEST(LinearWaves, BandsOfComponentsAddUpToTheWholeSeaAndDropOnlyWhatHasDecayed) {

@@ -114,11 +114,28 @@ TEST(WaveSums, LatticeSumsAreThePointSumsToRoundOff) {
   // (LatticeRow) against SumGradientsInTime and SumComponentsInTime at the point itself, in both
   // builds, for lane counts whole and not, in deep and finite depth, above and below the mean level, at
   // indices either side of the origin: the product of the rows' phasors is the point's phasor to
-  // round-off of each row's phase (a few 1e-13 rad at the hundreds of radians of t of a few hundred
-  // seconds).
+  // round-off of each row's phase (a few 1e-13 rad at the thousands of radians of w t of a few hundred
+  // seconds). And for one component, the elevation is a cos(theta) in closed form.
+  {
+    const WaveComponent one{0.02, 6.0, 6.0 * 6.0 / 9.81, 0.7, 0.3};
+    const detail::ComponentTable table = Table({one}, INFINITY);
+    const detail::ComponentArrays arrays = table.View();
+    std::vector<double> rows(8 * arrays.size);
+    const double x = 0.0028 * -417, y = 0.0028 * 1203, t = 0.028 * 7001, coordinate[4] = {x, y, t, 0.0};
+    for (int axis = 0; axis < 4; ++axis) {
+      double* re = rows.data() + 2 * axis * arrays.size;
+      detail::LatticeRow(arrays, axis, coordinate[axis], re, re + arrays.size);
+    }
+    const double* r = rows.data();
+    const std::size_t m = arrays.size;
+    const detail::LatticePhasors phasors{r, r + m, r + 2 * m, r + 3 * m, r + 4 * m, r + 5 * m, r + 6 * m};
+    const double theta =
+        one.omega * t + one.phase - one.k * (x * std::cos(one.direction) + y * std::sin(one.direction));
+    EXPECT_NEAR(detail::SumGradientsInTimeOnLattice(arrays, phasors).at.z, one.amplitude * std::cos(theta), 1e-14);
+  }
   std::mt19937_64 rng(6);
   std::uniform_int_distribution<std::int64_t> index(-3000, 3000);
-  const double lattice = 0.0028, interval = 0.028;  // Tp 1 s chop's (ReuseFor)
+  const double lattice = 0.0028, interval = 0.028;  // about Tp 1 s chop's (ReuseFor), on Tp 1.5 s chop
   for (int n : {1, 5, 64, 257}) {
     for (double depth : {double(INFINITY), 1.5}) {
       const auto components = DrawSea(Chop(n), depth, 9.81);

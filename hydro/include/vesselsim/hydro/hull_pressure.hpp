@@ -399,6 +399,7 @@ class HullPressureIntegrator {
   // lattice, and one either side): the span of Scratch::lattice_rows (LatticeRows::SetSpan).
   std::size_t lattice_span_ = 0;
   ReuseCell CellOf(const Vec3& at, double t) const;
+  LatticePoint PointOf(const ReuseCell& cell) const;  // a reuse cell as the wave field's lattice point
   static ReuseCell CellOf(const Vec3& at, double t, const CellGrid& grid);
   // Per-cluster mode: the crests near a group are bounded over cells this many times the reuse's
   // lattice and interval, so that a group's bound is recomputed every few tens of steps and stays

@@ -104,8 +104,9 @@ class LinearWaveField final : public WaveField {
     double ch, sh, cs, ss;
   };
   Profile DepthProfile(const WaveComponent& c, const Constants& k, double z) const;
-  // The table's columns of a band, less its decayed components; false when none is left.
-  bool BandTable(const ComponentBand& band, detail::ComponentArrays* arrays) const;
+  // The table's columns of a band, less its decayed components, and the band's first component in the
+  // table; false when none is left.
+  bool BandTable(const ComponentBand& band, detail::ComponentArrays* arrays, std::size_t* band_begin = nullptr) const;
   // The rows of every component at a lattice point (LatticeRows).
   detail::LatticePhasors PhasorsAt(const LatticePoint& point, LatticeRows& rows) const;
   std::vector<WaveComponent> components_;

@@ -81,9 +81,7 @@ struct WaveGradientsInTime {
 struct LatticePhasors {
   const double *x_re, *x_im, *y_re, *y_im, *t_re, *t_im, *decay;
   // From component `begin` on (a band's, ComponentArrays::Slice).
-  LatticePhasors From(std::size_t begin) const {
-    return {x_re + begin, x_im + begin, y_re + begin, y_im + begin, t_re + begin, t_im + begin, decay + begin};
-  }
+  LatticePhasors From(std::size_t begin) const;
 };
 
 // At NED point (x, y, z) and time t, without the ramp.
