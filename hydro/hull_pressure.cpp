@@ -694,18 +694,19 @@ bool HullPressureIntegrator::Recall(Scratch::Reused& reused, const WaveField& wa
 }
 
 WaveExpansion HullPressureIntegrator::ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at,
-                                                    const WaveField& waves, double t, Scratch::Reused* reused,
-                                                    LatticeRows* rows, PressureStats& stats) const {
+                                                    const WaveField& waves, double t, Scratch* reuse,
+                                                    PressureStats& stats) const {
   ++stats.wave_expansions;
-  if (reused) {
+  if (reuse) {
+    Scratch::Reused& reused = reuse->reused[level.offset + s];
     const ReuseCell cell = CellOf(at, t);
     // The band's depth from the lattice point, so that the memo's key determines it: the station is
     // within half a diagonal of it.
     const ComponentBand band{level.begin, level.end, cell.point.z() - level.radius[s] - ReuseReach()};
-    if (Recall(*reused, waves, cell, band, false, stats, [&](WaveExpansionInTime* e) {
-          return waves.ExpandBandInTimeOnLattice(PointOf(cell), band, *rows, e);
+    if (Recall(reused, waves, cell, band, false, stats, [&](WaveExpansionInTime* e) {
+          return waves.ExpandBandInTimeOnLattice(PointOf(cell), band, reuse->lattice_rows, e);
         })) {
-      return reused->expansion.At(t, waves.Ramp(t));
+      return reused.expansion.At(t, waves.Ramp(t));
     }
   }
   ++stats.fresh_expansions;
@@ -751,9 +752,7 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
         model = StationModel{};
         continue;
       }
-      Scratch::Reused* memo = ReuseLattice() > 0 ? &scratch.reused[level.offset + s] : nullptr;
-      LatticeRows* rows = memo ? &scratch.lattice_rows : nullptr;
-      const WaveExpansion e = ExpandStation(level, s, at, waves, t, memo, rows, stats);
+      const WaveExpansion e = ExpandStation(level, s, at, waves, t, ReuseLattice() > 0 ? &scratch : nullptr, stats);
       // The expansion about its origin o (the station, or its lattice point) as quadratics in body
       // coordinates r, at NED point R r + p:
       // f(r) = f(o) + grad f . (R r + delta) + (R r + delta)^T H (R r + delta) / 2, delta = p - o.

@@ -297,20 +297,16 @@ bool LinearWaveField::ExpandToFirstOrderInTime(const Vec3& p, double t0, WaveExp
 
 detail::LatticePhasors LinearWaveField::PhasorsAt(const LatticePoint& point, LatticeRows& rows) const {
   const detail::ComponentArrays arrays = table_.View();
-  // The field's id as a double is exact below 2^53 fields.
-  const std::array<double, 3> key{static_cast<double>(Id()), point.lattice, point.interval};
+  const LatticeRows::Key key{Id(), point.lattice, point.interval, arrays.size};
   const std::size_t lattice_axis[4] = {0, 1, 3, 2};  // the rows' x, y, t, z in LatticePoint::index
-  // From the index alone, as the rows are tagged (the same bits as p_N and t0 of a point built as
-  // LatticePoint says).
-  double coordinate[4];
-  for (int axis = 0; axis < 4; ++axis) {
-    const double spacing = axis == 2 ? point.interval : point.lattice;
-    coordinate[axis] = spacing * static_cast<double>(point.index[lattice_axis[axis]]);
-  }
   const double* row[4];
   for (int axis = 0; axis < 4; ++axis) {
-    row[axis] = rows.Row(key, arrays.size, axis, point.index[lattice_axis[axis]], [&](double* re, double* im) {
-      detail::LatticeRow(arrays, axis, coordinate[axis], re, im);
+    const std::int64_t index = point.index[lattice_axis[axis]];
+    row[axis] = rows.Row(key, axis, index, [&](double* re, double* im) {
+      // From the index alone, as the rows are tagged (the same bits as p_N and t0 of a point built as
+      // LatticePoint says).
+      const double spacing = axis == 2 ? point.interval : point.lattice;
+      detail::LatticeRow(arrays, axis, spacing * static_cast<double>(index), re, im);
     });
   }
   const std::size_t n = arrays.size;

@@ -417,10 +417,11 @@ class HullPressureIntegrator {
   template <class ExpandInTime>
   bool Recall(Scratch::Reused& reused, const WaveField& waves, const ReuseCell& cell, const ComponentBand& band,
               bool first_order, PressureStats& stats, const ExpandInTime& expand) const;
-  // The expansion of one station of `level` at NED point `at` (with reuse, of its lattice point,
-  // memoised in `reused`, its fresh sums from `rows`; both null without reuse).
+  // The expansion of station `s` of `level` at NED point `at` (with reuse, of its lattice point,
+  // memoised in its slot of `reuse->reused`, its fresh sums from `reuse->lattice_rows`; null without
+  // reuse).
   WaveExpansion ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at, const WaveField& waves, double t,
-                              Scratch::Reused* reused, LatticeRows* rows, PressureStats& stats) const;
+                              Scratch* reuse, PressureStats& stats) const;
 };
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,

@@ -6,12 +6,11 @@
 // point at NED depth z is under water when z + zeta > 0. The pressure head is p / (rho g): z for calm
 // water, z plus the dynamic head q of the incident waves otherwise.
 #include <Eigen/Core>
-#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 
 #include "vesselsim/hydro/geometry.hpp"
+#include "vesselsim/hydro/lattice_rows.hpp"
 
 namespace vesselsim::hydro {
 
@@ -75,93 +74,6 @@ struct ComponentBand {
   static constexpr double kDecayExponent = 4.605170185988091;  // ln 100
   std::size_t begin = 0, end = static_cast<std::size_t>(-1);
   double depth = -1e300;
-};
-
-// A point of a space-time lattice: p = lattice * index[0..2] and t0 = interval * index[3] (the hull
-// pressure's reuse cells, hull_pressure.hpp). The rows (LatticeRows) are computed from the index
-// alone; p_N and t0 are the expansion's origin and time.
-struct LatticePoint {
-  Vec3 p_N = Vec3::Zero();
-  double t0 = 0;
-  std::array<std::int64_t, 4> index{};
-  double lattice = 0, interval = 0;  // [m], [s]
-};
-
-// Rows of a field's per-component factors at the coordinates of a lattice's points, one row per
-// coordinate along each of its four axes (x, y, t, z), so that the lattice's points share them
-// (WaveField::ExpandBandInTimeOnLattice, ExpandToFirstOrderInTimeOnLattice). Direct-mapped by index
-// and tagged with it, each row computed from its index alone: a row held is the row computing it
-// afresh would give, so what the cache holds never changes a result. Rows are allocated on first use
-// and written only when needed. One per thread.
-class LatticeRows {
- public:
-  LatticeRows() = default;
-  // A copy starts empty: it is a memo, so that changes no result.
-  LatticeRows(const LatticeRows& o) noexcept : span_(o.span_) {}
-  LatticeRows& operator=(const LatticeRows& o) {
-    span_ = o.span_;
-    Reset({}, 0);
-    return *this;
-  }
-  // Slots for at least `points` consecutive indices along each spatial axis (up to kMaxSlots): the
-  // user's extent over the lattice's spacing, so that its rows do not evict each other (the time axis
-  // takes two: a step's points share one interval). Empties the cache when that changes the slots.
-  void SetSpan(std::size_t points) {
-    std::size_t slots = 16;
-    while (slots < points && slots < kMaxSlots) slots *= 2;
-    if (slots != span_) {
-      span_ = slots;
-      Reset(key_, width_);
-    }
-  }
-  // Row `index` of `axis` (0 x, 1 y, 2 t: re then im, `width` each; 3 z: `width`), filled by
-  // fill(re, im) unless held (im is null for z). The rows are keyed on `key` (the field, the lattice
-  // and the interval) and `width`: another key or width empties the cache first.
-  template <class Fill>
-  const double* Row(const std::array<double, 3>& key, std::size_t width, int axis, std::int64_t index,
-                    const Fill& fill) {
-    if (key != key_ || width != width_) Reset(key, width);
-    const std::size_t slots = axis == 2 ? kTimeSlots : span_;
-    const std::size_t slot = static_cast<std::size_t>(index) & (slots - 1);
-    const std::size_t stride = axis == 3 ? width_ : 2 * width_;
-    Axis& a = axes_[axis];
-    if (!a.tags) {
-      Axis fresh;  // built whole before it is kept, so that a failed allocation leaves none
-      fresh.rows = std::make_unique_for_overwrite<double[]>(slots * stride);
-      fresh.tags = std::make_unique<std::int64_t[]>(slots);
-      for (std::size_t i = 0; i < slots; ++i) fresh.tags[i] = kNone;
-      a = std::move(fresh);
-    }
-    double* row = a.rows.get() + slot * stride;
-    if (a.tags[slot] != index) {
-      fill(row, axis == 3 ? nullptr : row + width_);
-      a.tags[slot] = index;
-      ++fills_;
-    }
-    return row;
-  }
-  std::size_t Fills() const { return fills_; }  // rows computed so far (diagnostics)
-
- private:
-  static constexpr std::size_t kTimeSlots = 2;
-  // 4096 rows of 64 components are 4 MiB an axis; a longer span evicts, which costs only time.
-  static constexpr std::size_t kMaxSlots = 4096;
-  // No row: an index 9.2e18 lattice points from the origin, which no hull reaches.
-  static constexpr std::int64_t kNone = INT64_MIN;
-  struct Axis {
-    std::unique_ptr<double[]> rows;
-    std::unique_ptr<std::int64_t[]> tags;
-  };
-  void Reset(const std::array<double, 3>& key, std::size_t width) {
-    key_ = key;
-    width_ = width;
-    for (Axis& a : axes_) a = Axis{};
-  }
-  std::array<double, 3> key_{};  // field id, lattice, interval
-  std::size_t width_ = 0;
-  std::size_t span_ = 1024;  // slots a spatial axis, a power of two
-  std::array<Axis, 4> axes_;
-  std::size_t fills_ = 0;
 };
 
 // Implementations are immutable after construction and safe to share. Not copyable through the
