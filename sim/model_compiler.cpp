@@ -486,6 +486,12 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Pos
   const double reach = sea.MaxElevation();
   // Below some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one
   // expansion: the shallowest depth where the group linearisation's RMS error is within tolerance.
+  // Not bigger boxes so: blocks of four groups (radius 0.095 m on the default SWATH) linearised about
+  // their centre below their own depth by this estimate (0.05 m) ran Tp 1 s chop at 87x against 72x
+  // (bench/chop_bench.cpp), but its force and moment 3.4 % and 4.8 % off the exact evaluation (2.4 %,
+  // 3.9 %) and 2.5 % and 3.1 % off the resolved hull (1.0 %, 1.5 %): a first-order box's error in the
+  // wrench outgrows this head estimate as the box grows. At half the tolerance (0.11 m) they gained
+  // nothing. A second-order expansion per block (the stations' own) is what would hold them.
   // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
   // half a cell's diagonal from the centre, which the estimates add to the group's and cluster's radii,
   // and over an interval of time, whose terms they add too (ReuseFor).
