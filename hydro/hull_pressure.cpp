@@ -92,20 +92,21 @@ std::vector<int> Partition(const std::vector<Vec3>& points, int count, std::vect
 
 }  // namespace
 
-HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations, double deep_group_depth)
+HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, int stations, DeepBoxDepths deep)
     : HullPressureIntegrator(mesh_B, {WaveLevel{stations == kPerVertex || stations == kPerCluster ? kDefaultStations
                                                                                                    : std::max(1, stations)}}) {
   per_vertex_ = stations == kPerVertex;
   per_cluster_ = stations == kPerCluster;
-  deep_group_depth_ = deep_group_depth;
+  deep_ = deep;
 }
 
 HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, const std::vector<WaveLevel>& levels)
     : vertices_B_(mesh_B.vertices) {
-  std::vector<std::size_t> cluster_ends, group_ends;
-  SortTriangles(mesh_B, cluster_ends, group_ends);
+  std::vector<std::size_t> cluster_ends, group_ends, block_ends;
+  SortTriangles(mesh_B, cluster_ends, group_ends, block_ends);
   BuildClusters(cluster_ends);
   BuildGroups(group_ends);
+  BuildBlocks(block_ends);
   BuildSecondSums();
   BuildClusterCorners();
   std::size_t offset = 0;
@@ -123,7 +124,8 @@ HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, const
 }
 
 void HullPressureIntegrator::SortTriangles(const TriangleMesh& mesh_B, std::vector<std::size_t>& cluster_ends,
-                                           std::vector<std::size_t>& group_ends_in_clusters) {
+                                           std::vector<std::size_t>& group_ends_in_clusters,
+                                           std::vector<std::size_t>& block_ends_in_groups) {
   const std::size_t n = mesh_B.triangles.size();
   std::vector<Triangle> unsorted(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -133,10 +135,17 @@ void HullPressureIntegrator::SortTriangles(const TriangleMesh& mesh_B, std::vect
   for (std::size_t i = 0; i < n; ++i) centroid[i] = (unsorted[i].r[0] + unsorted[i].r[1] + unsorted[i].r[2]) / 3.0;
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  // Groups first, then the clusters inside each group.
-  std::vector<std::size_t> group_ends;
-  Bisect(order, 0, n, kTrianglesPerCluster * kClustersPerGroup, centroid, group_ends);
+  // Blocks first, then the groups inside each block and the clusters inside each group. Bisect
+  // splits a set the same way whatever its unit, so the groups are those of bisecting the whole hull.
+  std::vector<std::size_t> block_ends, group_ends;
+  Bisect(order, 0, n, kTrianglesPerCluster * kClustersPerGroup * kGroupsPerBlock, centroid, block_ends);
   std::size_t begin = 0;
+  for (std::size_t end : block_ends) {
+    Bisect(order, begin, end, kTrianglesPerCluster * kClustersPerGroup, centroid, group_ends);
+    block_ends_in_groups.push_back(group_ends.size());
+    begin = end;
+  }
+  begin = 0;
   for (std::size_t end : group_ends) {
     Bisect(order, begin, end, kTrianglesPerCluster, centroid, cluster_ends);
     group_ends_in_clusters.push_back(cluster_ends.size());
@@ -214,6 +223,22 @@ void HullPressureIntegrator::BuildGroups(const std::vector<std::size_t>& ends) {
   }
 }
 
+// Level 2: the k-d nodes of at most kGroupsPerBlock groups' worth of triangles, as runs of groups.
+void HullPressureIntegrator::BuildBlocks(const std::vector<std::size_t>& ends) {
+  std::size_t begin = 0;
+  for (std::size_t end : ends) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (std::size_t i = begin; i < end; ++i) {
+      lo = lo.cwiseMin(groups_[i].centre - groups_[i].half);
+      hi = hi.cwiseMax(groups_[i].centre + groups_[i].half);
+    }
+    WetSums sums = group_sums_before_[end];
+    sums -= group_sums_before_[begin];
+    blocks_.push_back(MakeCluster(begin, end, lo, hi, sums));
+    begin = end;
+  }
+}
+
 // Per triangle (normal n, area A): T_ab = n int r_a r_b dA, and U_ab = (int r_a r_b r dA) x n by the
 // seven-point rule exact for cubics (weights 1/20 at the corners, 2/15 at the edge midpoints, 9/20 at the
 // centroid; Strang & Fix 1973, An Analysis of the Finite Element Method, table 4.1). Exact, not the
@@ -248,6 +273,10 @@ void HullPressureIntegrator::BuildSecondSums() {
   group_second_.assign(groups_.size(), SecondSums{});
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     for (std::size_t c = groups_[g].begin; c < groups_[g].end; ++c) group_second_[g] += cluster_second_[c];
+  }
+  block_second_.assign(blocks_.size(), SecondSums{});
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    for (std::size_t g = blocks_[b].begin; g < blocks_[b].end; ++g) block_second_[b] += group_second_[g];
   }
 }
 
@@ -335,24 +364,28 @@ HullPressureIntegrator::Radii HullPressureIntegrator::RadiiWithinReach(const Pos
   const Mat3 extent = pose.R_NB.cwiseAbs();  // a box's half sizes to its half heights in the world
   Radii sum;
   double area = 0;
-  for (std::size_t g = 0; g < groups_.size(); ++g) {
-    const Cluster& grp = groups_[g];
-    const double station = (grp.centre - first.stations[static_cast<std::size_t>(first.group_station[g])]).norm();
-    for (std::size_t c = grp.begin; c < grp.end; ++c) {
-      const Cluster& cl = clusters_[c];
-      const double deepest = (pose.R_NB * cl.centre + pose.p_NB_N).z() + extent.row(2).dot(cl.half);
-      if (deepest + reach <= 0) continue;
-      double a = 0;
-      for (std::size_t i = cl.begin; i < cl.end; ++i) a += triangles_[i].S.norm();
-      area += a;
-      sum.cluster += a * cl.half.norm();
-      sum.group += a * grp.half.norm();
-      sum.station += a * (station + grp.half.norm());
+  for (const Cluster& block : blocks_) {
+    for (std::size_t g = block.begin; g < block.end; ++g) {
+      const Cluster& grp = groups_[g];
+      const double station = (grp.centre - first.stations[static_cast<std::size_t>(first.group_station[g])]).norm();
+      for (std::size_t c = grp.begin; c < grp.end; ++c) {
+        const Cluster& cl = clusters_[c];
+        const double deepest = (pose.R_NB * cl.centre + pose.p_NB_N).z() + extent.row(2).dot(cl.half);
+        if (deepest + reach <= 0) continue;
+        double a = 0;
+        for (std::size_t i = cl.begin; i < cl.end; ++i) a += triangles_[i].S.norm();
+        area += a;
+        sum.cluster += a * cl.radius;
+        sum.group += a * grp.radius;
+        sum.block += a * block.radius;
+        sum.station += a * (station + grp.radius);
+      }
     }
   }
   if (area > 0) {
     sum.cluster /= area;
     sum.group /= area;
+    sum.block /= area;
     sum.station /= area;
   }
   return sum;
@@ -390,6 +423,10 @@ HullPressureIntegrator::WetSums& HullPressureIntegrator::WetSums::operator-=(con
 // Inline: called per box in the hot loops below (bench/chop_bench.cpp).
 inline bool HullPressureIntegrator::OutOfReach(const Cluster& c, const Pose& pose, double reach) {
   return pose.R_NB.row(2).dot(c.centre) + pose.p_NB_N.z() + c.radius + reach <= 0;
+}
+
+inline double HullPressureIntegrator::TopDepth(const Cluster& c, const Pose& pose) {
+  return pose.R_NB.row(2).dot(c.centre) + pose.p_NB_N.z() - pose.R_NB.row(2).cwiseAbs().dot(c.half);
 }
 
 inline int HullPressureIntegrator::Classify(const Cluster& c, const LinearField& depth, double margin) {
@@ -504,22 +541,6 @@ void HullPressureIntegrator::IntegrateClusters(std::size_t begin, std::size_t en
   }
 }
 
-void HullPressureIntegrator::IntegrateGroup(const Cluster& g, const LinearField& depth, const LinearField& head,
-                                            Wrench& sum, PressureStats& stats) const {
-  const int group_state = Classify(g, depth);
-  if (group_state < 0) {
-    ++stats.dry_groups;
-    return;
-  }
-  if (group_state > 0) {
-    ++stats.wet_groups;
-    AddWet(g.sums, head, sum);
-    return;
-  }
-  WetSums unused;  // waves: each wet cluster takes its own AddWet
-  IntegrateClusters<false>(g.begin, g.end, depth, head, sum, unused, stats);
-}
-
 // The stages below each add 3 F and 12 M per unit rho g to `sum`; the constant factors are applied once
 // here.
 Wrench HullPressureIntegrator::PressureWrench(const Pose& pose, double rho_g, const WaveField& waves, double t,
@@ -577,31 +598,43 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
   // to it (a finding left open: issue 13's note).
   if (per_cluster_) {
     if (ReuseLattice() > 0) {
-      scratch.reused_clusters.resize(clusters_.size() + groups_.size());
+      scratch.reused_clusters.resize(clusters_.size() + groups_.size() + blocks_.size());
       scratch.lattice_rows.SetSpan(lattice_span_);
       scratch.crests.resize(groups_.size());
     }
-    for (std::size_t g = 0; g < groups_.size(); ++g) {
-      // Cheap culls before any wave model: the box cannot reach the highest crest anywhere, or (with
-      // reuse, memoised) the highest crest near it. In Tp 1 s chop of Hs 0.1 m the first is 0.21 m, the
-      // second about 0.12 m on average over the default SWATH's groups: a fifth of its expansions a
-      // step are left out. The second culls only what is above the mean level (the bound is at least
-      // 0), so groups wholly below it (most of a SWATH's) are not bounded.
-      const Cluster& box = groups_[g];
-      double crest = reach;
-      bool dry = OutOfReach(box, pose, crest);
-      if (!dry && ReuseLattice() > 0) {
-        const Vec3 centre_N = pose.R_NB * box.centre + pose.p_NB_N;
-        if (centre_N.z() < box.radius) {
-          crest = CrestNear(g, centre_N, waves, t, scratch.crests[g]);
-          dry = OutOfReach(box, pose, crest);
-        }
-      }
-      if (dry) {
-        ++stats.dry_groups;
+    const PerClusterCall at{pose, waves, t, waves.Ramp(t), scratch, stats};  // the ramp once: a virtual call
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      // A block below the depth where even the peak's waves have mostly died away (the SWATH's
+      // pontoons in Tp 1 s chop) takes one expansion for its groups.
+      const Cluster& block = blocks_[b];
+      const std::size_t count = block.end - block.begin;
+      if (OutOfReach(block, pose, reach)) {
+        stats.dry_groups += count;
         continue;
       }
-      IntegrateGroupPerCluster(g, pose, waves, t, crest, scratch, sum, stats);
+      if (IntegrateBlockIfDeep(b, reach, at, sum)) continue;
+      for (std::size_t g = block.begin; g < block.end; ++g) {
+        // Cheap culls before any wave model: the box cannot reach the highest crest anywhere, or (with
+        // reuse, memoised) the highest crest near it. In Tp 1 s chop of Hs 0.1 m the first is 0.21 m,
+        // the second about 0.12 m on average over the default SWATH's groups: a fifth of its
+        // expansions a step are left out. The second culls only what is above the mean level (the
+        // bound is at least 0), so groups wholly below it (most of a SWATH's) are not bounded.
+        const Cluster& box = groups_[g];
+        double crest = reach;
+        bool dry = OutOfReach(box, pose, crest);
+        if (!dry && ReuseLattice() > 0) {
+          const Vec3 centre_N = pose.R_NB * box.centre + pose.p_NB_N;
+          if (centre_N.z() < box.radius) {
+            crest = CrestNear(g, centre_N, waves, t, scratch.crests[g]);
+            dry = OutOfReach(box, pose, crest);
+          }
+        }
+        if (dry) {
+          ++stats.dry_groups;
+          continue;
+        }
+        IntegrateGroupPerCluster(g, crest, at, sum);
+      }
     }
     return;
   }
@@ -729,6 +762,19 @@ HullPressureIntegrator::QuadraticField Rotated(double value, const Eigen::Matrix
 }
 }  // namespace
 
+HullPressureIntegrator::StationModel HullPressureIntegrator::InBodyAxes(const WaveExpansion& e, const Pose& pose) {
+  // The expansion about its origin o (a station, a block's centre, or their lattice point) as quadratics
+  // in body coordinates r, at NED point R r + p:
+  // f(r) = f(o) + grad f . (R r + delta) + (R r + delta)^T H (R r + delta) / 2, delta = p - o.
+  const Mat3& R = pose.R_NB;
+  const Vec3 delta = pose.p_NB_N - e.origin;
+  const Eigen::Vector2d dh = delta.head<2>();
+  return {Rotated<2>(e.elevation + e.elevation_gradient.dot(dh) + 0.5 * dh.dot(e.elevation_hessian * dh),
+                     e.elevation_gradient + e.elevation_hessian * dh, e.elevation_hessian, R.topRows<2>()),
+          Rotated<3>(e.head + e.head_gradient.dot(delta) + 0.5 * delta.dot(e.head_hessian * delta),
+                     e.head_gradient + e.head_hessian * delta, e.head_hessian, R)};
+}
+
 void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach,
                                               Scratch& scratch, PressureStats& stats) const {
   std::vector<StationModel>& models = scratch.models;
@@ -738,7 +784,6 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
     scratch.lattice_rows.SetSpan(lattice_span_);
   }
   const Mat3& R = pose.R_NB;
-  const Eigen::Matrix<double, 2, 3> horizontal = R.topRows<2>();
   for (const DetailLevel& level : levels_) {
     if (level.begin >= level.end) continue;  // a level left out (SetBands)
     Vec3 velocity = Vec3::Zero(), acceleration = Vec3::Zero();
@@ -753,15 +798,7 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
         continue;
       }
       const WaveExpansion e = ExpandStation(level, s, at, waves, t, ReuseLattice() > 0 ? &scratch : nullptr, stats);
-      // The expansion about its origin o (the station, or its lattice point) as quadratics in body
-      // coordinates r, at NED point R r + p:
-      // f(r) = f(o) + grad f . (R r + delta) + (R r + delta)^T H (R r + delta) / 2, delta = p - o.
-      const Vec3 delta = pose.p_NB_N - e.origin;
-      const Eigen::Vector2d dh = delta.head<2>();
-      model.elevation = Rotated<2>(e.elevation + e.elevation_gradient.dot(dh) + 0.5 * dh.dot(e.elevation_hessian * dh),
-                                   e.elevation_gradient + e.elevation_hessian * dh, e.elevation_hessian, horizontal);
-      model.head = Rotated<3>(e.head + e.head_gradient.dot(delta) + 0.5 * delta.dot(e.head_hessian * delta),
-                              e.head_gradient + e.head_hessian * delta, e.head_hessian, R);
+      model = InBodyAxes(e, pose);
       // A wet station: the water moves the hull there. With reuse the velocity is its expansion's point's,
       // up to 0.087 rad of the shortest wave away (the velocity's gradient is not summed).
       if (at.z() + e.ElevationAt(at) > 0) {
@@ -964,49 +1001,95 @@ void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveFiel
   for (std::size_t v : scratch.vertex) scratch.slot[v] = -1;
 }
 
-void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, const Pose& pose, const WaveField& waves,
-                                                      double t, double reach, Scratch& scratch, Wrench& sum,
-                                                      PressureStats& stats) const {
-  // The exact field and its gradient at a box's centre (with reuse, from its lattice point's space-time
-  // expansion, memoised in its slot of `scratch.reused_clusters`: the cluster's, or after them the
-  // group's), for seas whose shortest waves are short for the hull's groups.
-  const double ramp = waves.Ramp(t);  // once a group, not a cluster: a virtual call
-  const auto exact_at = [&](const Vec3& centre_B, std::size_t slot) {
-    ++stats.wave_expansions;
-    const Vec3 at = pose.R_NB * centre_B + pose.p_NB_N;
-    if (ReuseLattice() > 0) {
-      const ReuseCell cell = CellOf(at, t);
-      if (Recall(scratch.reused_clusters[slot], waves, cell, ComponentBand{}, true, stats, [&](WaveExpansionInTime* e) {
-            return waves.ExpandToFirstOrderInTimeOnLattice(PointOf(cell), scratch.lattice_rows, e);
-          })) {
-        const WaveExpansionInTime& reused = scratch.reused_clusters[slot].expansion;
-        return Linearise(reused.FirstOrderAt(t, ramp, at), at, centre_B, pose);
-      }
-    }
-    ++stats.fresh_expansions;
-    const WaveExpansion e = waves.ExpandToFirstOrder(at, t);  // about `at` itself
-    return Linearise({e.elevation, e.elevation_gradient, e.head, e.head_gradient}, at, centre_B, pose);
-  };
-  const Cluster& g = groups_[group];
-  // A group wholly below the depth where the short waves have died away takes one expansion. Its
-  // linearised depth over the box is at most the depth at its centre, at most z there plus the highest
-  // crest: a group shallower than that is not expanded at all.
-  if ((pose.R_NB * g.centre + pose.p_NB_N).z() + reach >= deep_group_depth_) {
-    const auto [depth, head] = exact_at(g.centre, clusters_.size() + group);
-    if (depth.At(g.centre) - depth.gradient.cwiseAbs().dot(g.half) >= deep_group_depth_) {
-      IntegrateGroup(g, depth, head, sum, stats);
-      return;
+// The exact field and its gradient at a box's centre, for seas whose shortest waves are short for the
+// hull's groups.
+std::pair<HullPressureIntegrator::LinearField, HullPressureIntegrator::LinearField> HullPressureIntegrator::FieldAbout(
+    const Vec3& centre_B, std::size_t slot, const PerClusterCall& at) const {
+  const Pose& pose = at.pose;
+  const WaveField& waves = at.waves;
+  ++at.stats.wave_expansions;
+  const Vec3 c_N = pose.R_NB * centre_B + pose.p_NB_N;
+  if (ReuseLattice() > 0) {
+    const ReuseCell cell = CellOf(c_N, at.t);
+    Scratch::Reused& reused = at.scratch.reused_clusters[slot];
+    if (Recall(reused, waves, cell, ComponentBand{}, true, at.stats, [&](WaveExpansionInTime* e) {
+          return waves.ExpandToFirstOrderInTimeOnLattice(PointOf(cell), at.scratch.lattice_rows, e);
+        })) {
+      return Linearise(reused.expansion.FirstOrderAt(at.t, at.ramp, c_N), c_N, centre_B, pose);
     }
   }
+  ++at.stats.fresh_expansions;
+  const WaveExpansion e = waves.ExpandToFirstOrder(c_N, at.t);  // about c_N itself
+  return Linearise({e.elevation, e.elevation_gradient, e.head, e.head_gradient}, c_N, centre_B, pose);
+}
+
+bool HullPressureIntegrator::IntegrateGroupIfDeep(std::size_t group, double reach, const PerClusterCall& at,
+                                                  Wrench& sum) const {
+  const Cluster& b = groups_[group];
+  const double deep = deep_.group;
+  // Its linearised depth over the box is at most the depth at its top, at most z there plus the highest
+  // crest: a box shallower than that is not expanded at all.
+  if (TopDepth(b, at.pose) + reach < deep) return false;
+  const auto [depth, head] = FieldAbout(b.centre, clusters_.size() + group, at);
+  if (depth.At(b.centre) - depth.gradient.cwiseAbs().dot(b.half) < deep) return false;
+  ++at.stats.wet_groups;
+  AddWet(b.sums, head, sum);
+  return true;
+}
+
+bool HullPressureIntegrator::IntegrateBlockIfDeep(std::size_t block, double reach, const PerClusterCall& at, Wrench& sum) const {
+  const Cluster& b = blocks_[block];
+  const Pose& pose = at.pose;
+  const Vec3 c_N = pose.R_NB * b.centre + pose.p_NB_N;
+  if (TopDepth(b, pose) + reach < deep_.block) return false;  // as a group's
+  // The field to second order about the block's centre (with reuse, its lattice point's space-time
+  // expansion, memoised after the groups' slots), without the components decayed at its top.
+  ++at.stats.wave_expansions;
+  WaveExpansion e;
+  bool recalled = false;
+  if (ReuseLattice() > 0) {
+    const ReuseCell cell = CellOf(c_N, at.t);
+    Scratch::Reused& reused = at.scratch.reused_clusters[clusters_.size() + groups_.size() + block];
+    const ComponentBand band{0, static_cast<std::size_t>(-1), cell.point.z() - b.radius - ReuseReach()};
+    recalled = Recall(reused, at.waves, cell, band, false, at.stats, [&](WaveExpansionInTime* x) {
+      return at.waves.ExpandBandInTimeOnLattice(PointOf(cell), band, at.scratch.lattice_rows, x);
+    });
+    if (recalled) e = reused.expansion.At(at.t, at.ramp);
+  }
+  if (!recalled) {
+    ++at.stats.fresh_expansions;
+    e = at.waves.ExpandBand(c_N, at.t, ComponentBand{0, static_cast<std::size_t>(-1), c_N.z() - b.radius});
+  }
+  const StationModel model = InBodyAxes(e, pose);
+  const Mat3& R = pose.R_NB;
+  QuadraticField depth{{pose.p_NB_N.z(), R(2, 0), R(2, 1), R(2, 2)}};  // z, linear
+  QuadraticField head = depth;
+  depth += model.elevation;
+  head += model.head;
+  std::array<double, 6> curvature;
+  for (std::size_t i = 0; i < 6; ++i) curvature[i] = std::abs(depth.c[i + 4]);
+  const LinearBound bound = BoundOver(b, depth, curvature);
+  if (bound.depth.At(b.centre) - bound.depth.gradient.cwiseAbs().dot(b.half) - bound.margin < deep_.block) {
+    return false;
+  }
+  at.stats.wet_groups += b.end - b.begin;
+  AddWet(b.sums, block_second_[block], head, sum);
+  return true;
+}
+
+void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, double reach, const PerClusterCall& at,
+                                                      Wrench& sum) const {
+  const Cluster& g = groups_[group];
+  if (IntegrateGroupIfDeep(group, reach, at, sum)) return;
   WetSums unused;  // waves: each wet cluster takes its own AddWet
   for (std::size_t ci = g.begin; ci < g.end; ++ci) {
     const Cluster& c = clusters_[ci];
-    if (OutOfReach(c, pose, reach)) {
-      ++stats.dry_clusters;
+    if (OutOfReach(c, at.pose, reach)) {
+      ++at.stats.dry_clusters;
       continue;
     }
-    const auto [depth, head] = exact_at(c.centre, ci);
-    IntegrateClusters<false>(ci, ci + 1, depth, head, sum, unused, stats);
+    const auto [depth, head] = FieldAbout(c.centre, ci, at);
+    IntegrateClusters<false>(ci, ci + 1, depth, head, sum, unused, at.stats);
   }
 }
 

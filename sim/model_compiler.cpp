@@ -485,35 +485,43 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Pos
                                double tolerance) {
   const double reach = sea.MaxElevation();
   // Below some depth even the shortest waves have decayed (e^{-kz}) enough for a group to take one
-  // expansion: the shallowest depth where the group linearisation's RMS error is within tolerance.
-  // Not bigger boxes so: blocks of four groups (radius 0.095 m on the default SWATH) linearised about
-  // their centre below their own depth by this estimate (0.05 m) ran Tp 1 s chop at 87x against 72x
+  // expansion: the shallowest depth where the group linearisation's RMS error is within tolerance;
+  // and for a block of groups to take one second-order expansion, the stations' (sum a (k R)^3 / 6
+  // e^{-k D}). Not first-order blocks: blocks of four groups (0.095 m on the default SWATH) linearised
+  // below their own depth by the groups' estimate (0.05 m) ran Tp 1 s chop at 87x against 72x
   // (bench/chop_bench.cpp), but its force and moment 3.4 % and 4.8 % off the exact evaluation (2.4 %,
   // 3.9 %) and 2.5 % and 3.1 % off the resolved hull (1.0 %, 1.5 %): a first-order box's error in the
-  // wrench outgrows this head estimate as the box grows. At half the tolerance (0.11 m) they gained
-  // nothing. A second-order expansion per block (the stations' own) is what would hold them.
+  // wrench outgrows the head estimate as the box grows. At half the tolerance (0.11 m) they gained
+  // nothing.
   // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
-  // half a cell's diagonal from the centre, which the estimates add to the group's and cluster's radii,
-  // and over an interval of time, whose terms they add too (ReuseFor).
+  // half a cell's diagonal from the centre, which the estimates add to the boxes' radii, and over an
+  // interval of time, whose terms they add too (ReuseFor).
   const Reuse reuse = ReuseFor(sea);
   const double lattice_reach = hydro::HullPressureIntegrator::kReuseReachPerLattice * reuse.lattice;
   // The groups and clusters, and so the radii and edges, are the same in every mode.
   const hydro::HullPressureIntegrator shape(hull, hydro::HullPressureIntegrator::kPerCluster);
   const hydro::HullPressureIntegrator::Radii radii = shape.RadiiWithinReach(rest, reach);
-  const double group_radius = radii.group + lattice_reach;
-  const auto deep_error = [&](double depth) {
+  // The RMS head error at `depth` of an expansion reaching `second_order` (its cubic remainder) or
+  // `first_order` (its quadratic one) from its point.
+  const auto deep_error = [&](double second_order, double first_order, double depth) {
     double sum = 0;
     for (const auto& c : sea.components()) {
       const double e = c.amplitude * std::exp(-c.k * depth) *
-                       hydro::RelativeWaveModelError(c.k, c.omega, 0.0, group_radius, reuse.interval);
+                       hydro::RelativeWaveModelError(c.k, c.omega, second_order, first_order, reuse.interval);
       sum += 0.5 * e * e;
     }
     return std::sqrt(sum);
   };
-  double deep = 0;
-  while (deep < 100 && deep_error(deep) > tolerance) deep += 0.01;
-  const double cluster_error = std::max(
-      hydro::RmsWaveModelError(sea.components(), 0.0, radii.cluster + lattice_reach, reuse.interval), deep_error(deep));
+  const auto deep_enough = [&](double second_order, double first_order) {
+    double deep = 0;
+    while (deep < 100 && deep_error(second_order, first_order, deep) > tolerance) deep += 0.01;
+    return deep;
+  };
+  const double group_radius = radii.group + lattice_reach, block_radius = radii.block + lattice_reach;
+  const hydro::DeepBoxDepths deep{deep_enough(0.0, group_radius), deep_enough(block_radius, 0.0)};
+  const double cluster_error =
+      std::max({hydro::RmsWaveModelError(sea.components(), 0.0, radii.cluster + lattice_reach, reuse.interval),
+                deep_error(0.0, group_radius, deep.group), deep_error(block_radius, 0.0, deep.block)});
   const auto clusters = [&] {
     auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
     per_cluster->SetReuse(reuse.lattice, reuse.interval);

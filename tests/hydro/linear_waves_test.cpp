@@ -497,6 +497,73 @@ TEST(FroudeKrylov, CrestsNearTheHullCullOnlyWhatTheyCannotReach) {
   }
 }
 
+TEST(FroudeKrylov, DeepBoxesTakeOneExpansionWithinTheClustersError) {
+  // The twin hull afloat (struts through the surface, pontoons 0.1 to 0.2 m down) in Tp 1 s chop, per
+  // cluster with reuse, drifting and rocking for 0.5 s, three ways: every cluster expanded on its own;
+  // groups 2 cm below the linearised surface taking one first-order expansion each; and blocks of four
+  // groups 3 cm below the quadratic surface taking one second-order expansion each as well (the
+  // compiler's depths for the default SWATH there, sim/model_compiler.cpp ChooseFallback: where each
+  // model's remainder over the box, a (k R)^2 / 2 or a (k R)^3 / 6 e^{-k D} per component, is within
+  // tolerance). Each step fewer expansions than the last, and against the reference evaluation at every
+  // vertex an error hardly larger (measured, force / moment over the waves' own: 2.99 % / 3.09 %,
+  // 3.54 % / 3.70 %, 3.76 % / 3.88 %; expansions 306k, 94k, 71k); the blocks' memo, like the clusters',
+  // gives what a fresh scratch does, bit for bit.
+  const TriangleMesh hull = TwinHull(-0.35, 12);
+  const SeaSpec chop = RiverChop(1.0);
+  const LinearWaveField sea(DrawSea(chop, 20.0, kG), 20.0, 0.0);
+  const auto [k_max, w_max] = HighestWaveNumberAndFrequency(sea);
+  const double rho_g = 1000 * kG;
+  const HullPressureIntegrator plain(hull);
+  struct Way {
+    HullPressureIntegrator integrator;
+    HullPressureIntegrator::Scratch scratch;
+    std::size_t expansions = 0;
+    double force2 = 0, torque2 = 0;
+  };
+  std::vector<Way> ways;
+  for (const DeepBoxDepths deep : {DeepBoxDepths{}, DeepBoxDepths{0.02, 1e300}, DeepBoxDepths{0.02, 0.03}}) {
+    ways.push_back({HullPressureIntegrator(hull, HullPressureIntegrator::kPerCluster, deep), {}});
+    ways.back().integrator.SetReuse(0.1 / k_max, 0.25 / w_max);
+  }
+  double force2 = 0, torque2 = 0;
+  for (int i = 0; i < 250; ++i) {
+    const double t = 20 + 0.002 * i;
+    const Pose pose{RotationFromEuler(0.05 * std::sin(3 * t), 0.03 * std::cos(4 * t), 0.2 + 0.1 * t),
+                    Vec3(0.1 * t, 0.02 * std::sin(2 * t), -0.02 + 0.02 * std::sin(5 * t))};
+    const bool compared = i % 25 == 0;
+    const Wrench exact = compared ? plain.PressureWrenchReference(pose, rho_g, sea, t) : Wrench{};
+    const Wrench calm = plain.PressureWrench(pose, rho_g, CalmWater{}, t);
+    for (Way& way : ways) {
+      PressureStats stats;
+      const Wrench w = way.integrator.PressureWrench(pose, rho_g, sea, t, &stats, &way.scratch);
+      way.expansions += stats.wave_expansions;
+      if (&way == &ways.back()) {
+        const Wrench alone = way.integrator.PressureWrench(pose, rho_g, sea, t);
+        ASSERT_EQ(w.force_B, alone.force_B) << t;
+        ASSERT_EQ(w.torque_B, alone.torque_B) << t;
+      }
+      if (!compared) continue;
+      way.force2 += (w.force_B - exact.force_B).squaredNorm();
+      way.torque2 += (w.torque_B - exact.torque_B).squaredNorm();
+    }
+    if (!compared) continue;
+    force2 += (exact.force_B - calm.force_B).squaredNorm();
+    torque2 += (exact.torque_B - calm.torque_B).squaredNorm();
+  }
+  for (std::size_t j = 0; j < ways.size(); ++j) {
+    const Way& way = ways[j];
+    if (std::getenv("VESSELSIM_PRINT_TABLES")) {
+      std::printf("deep boxes (%zu): %zu expansions, force / moment error %.3g / %.3g of the waves' (RMS)\n", j,
+                  way.expansions, std::sqrt(way.force2 / force2), std::sqrt(way.torque2 / torque2));
+    }
+    if (j == 0) continue;
+    const Way& last = ways[j - 1];
+    EXPECT_LT(10 * way.expansions, (j == 1 ? 5 : 9) * last.expansions) << j;
+    EXPECT_LT(std::sqrt(way.force2), 1.25 * std::sqrt(last.force2)) << j;
+    EXPECT_LT(std::sqrt(way.torque2), 1.25 * std::sqrt(last.torque2)) << j;
+  }
+}
+
 TEST(FroudeKrylov, SmallSubmergedBodyFeelsTheLinearClosedForm) {
   // A 0.1 m cube at 1 m depth in a regular deep-water wave (a = 0.05 m, T = 2 s, kL = 0.1): by the
   // divergence theorem F = -rho g V grad(z + q), so the dynamic heave force is

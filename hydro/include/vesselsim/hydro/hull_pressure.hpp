@@ -45,7 +45,10 @@
 //   its x, y and time rows'.
 //   Seas too short even for one station per group, two fallbacks (sim/ ChooseFallback): the field
 //   linearised about every cluster's centre, sum a (k r)^2 / 2 (r the radius of the clusters a crest
-//   can reach), where that is within tolerance or the mesh is coarse for the waves; else the components
+//   can reach), or about a group's centre where the group lies deep enough for its radius (sum a
+//   (k R)^2 / 2 e^{-k D}, DeepBoxDepths) and to second order about a block's of four groups where the
+//   block does (sum a (k R)^3 / 6 e^{-k D}, integrated in closed form as the stations' quadratics are),
+//   where that is within tolerance or the mesh is coarse for the waves; else the components
 //   summed exactly at every vertex of every cluster a crest can reach (by SIMD, LinearWaveField::Heads),
 //   every such triangle clipped and integrated: the reference's own evaluation, whose only error is the
 //   mesh's linear interpolation of the head between vertices, sum a (k l)^2 / 8 (l the edge), but slower.
@@ -90,6 +93,12 @@ struct WaveLevel {
   std::size_t begin = 0, end = static_cast<std::size_t>(-1);
 };
 
+// The per-cluster mode's depths [m] below the surface where the short waves have died away enough for
+// a whole group of clusters, or a whole block of groups, to take one expansion about its centre.
+struct DeepBoxDepths {
+  double group = 1e300, block = 1e300;
+};
+
 // Built once from a hull mesh in body coordinates (origin at the centre of gravity); immutable once its
 // bands are set (SetBands) and cheap to share. Copyable.
 class HullPressureIntegrator {
@@ -101,13 +110,16 @@ class HullPressureIntegrator {
   static constexpr int kPerVertex = 0;   // `stations` value: sum the field at every reachable vertex
   static constexpr int kPerCluster = -1; // `stations` value: expand about every cluster instead
 
+  // A block holds at most kGroupsPerBlock groups' worth of triangles (a k-d node above the groups).
+  // bench/chop_bench.cpp at Tp 1 s: 4 (0.095 m on the default SWATH) 76.6x, 8 (0.16 m) 73.7x, 16 72.0x.
+  static constexpr int kGroupsPerBlock = 4;
+
   // `stations`: one level of that many stations carrying every component; as many as there are groups
   // makes every group its own station. kPerVertex and kPerCluster keep a level of kDefaultStations
   // stations only for its radius (they expand none, so their damping sees still water).
-  // In per-cluster mode, groups wholly deeper than `deep_group_depth` [m] (where the short waves have
-  // died away) still take one expansion about their centre.
-  explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations,
-                                  double deep_group_depth = 1e300);
+  // In per-cluster mode, blocks and groups wholly deeper than their `deep` depth take one expansion
+  // about their centre (a block's to second order) instead of one a cluster.
+  explicit HullPressureIntegrator(const TriangleMesh& mesh_B, int stations = kDefaultStations, DeepBoxDepths deep = {});
   // Levels of detail, coarsest first (see sim/ ChooseStations).
   HullPressureIntegrator(const TriangleMesh& mesh_B, const std::vector<WaveLevel>& levels);
 
@@ -181,8 +193,9 @@ class HullPressureIntegrator {
   // of the fallbacks' estimates. A part no crest reaches (the deck) makes no error, and counting it
   // would let its large facets set the radii (the default SWATH's cluster radius: 0.142 m over the
   // whole hull, half of whose area is deck, 0.030 m within the reach of Tp 1 s chop).
+  // The blocks' (block) likewise: the R of the deep blocks' estimate.
   struct Radii {
-    double station = 0, group = 0, cluster = 0;
+    double station = 0, group = 0, cluster = 0, block = 0;
   };
   Radii RadiiWithinReach(const Pose& pose, double reach) const;
   // The same over the whole hull.
@@ -242,10 +255,10 @@ class HullPressureIntegrator {
     WetSums& operator+=(const WetSums& o);
     WetSums& operator-=(const WetSums& o);
   };
-  // A run of neighbouring triangles (level 0) or of neighbouring clusters (level 1), with its
-  // axis-aligned bounding box in body axes.
+  // A run of neighbouring triangles (level 0), of neighbouring clusters (level 1) or of neighbouring
+  // groups (level 2), with its axis-aligned bounding box in body axes.
   struct Cluster {
-    std::size_t begin = 0, end = 0;  // range in triangles_ (level 0) or clusters_ (level 1)
+    std::size_t begin = 0, end = 0;  // range in triangles_ (level 0), clusters_ (1) or groups_ (2)
     Vec3 centre = Vec3::Zero();       // [m]
     Vec3 half = Vec3::Zero();         // [m] half sizes
     double radius = 0;                // [m] |half|: how far the box reaches from its centre
@@ -282,12 +295,15 @@ class HullPressureIntegrator {
   // their stations.
   // The triangles in runs of at most kTrianglesPerCluster (ends in cluster_ends), in groups of at most
   // kClustersPerGroup x kTrianglesPerCluster triangles (ends in group_ends, counted in clusters).
+  // Blocks of at most kGroupsPerBlock x kClustersPerGroup x kTrianglesPerCluster triangles (ends in
+  // block_ends, counted in groups): the same bisection stopped higher, so the groups are the same.
   void SortTriangles(const TriangleMesh& mesh_B, std::vector<std::size_t>& cluster_ends,
-                     std::vector<std::size_t>& group_ends);
+                     std::vector<std::size_t>& group_ends, std::vector<std::size_t>& block_ends);
   static Cluster MakeCluster(std::size_t begin, std::size_t end, const Vec3& box_lo, const Vec3& box_hi,
                              const WetSums& sums);
   void BuildClusters(const std::vector<std::size_t>& ends);
   void BuildGroups(const std::vector<std::size_t>& ends);
+  void BuildBlocks(const std::vector<std::size_t>& ends);
   void BuildSecondSums();
   DetailLevel PlaceStations(int stations) const;
   // Adds 3 F and 12 M (per unit rho g) of one triangle with vertex depths d and heads h; kHeadIsDepth
@@ -297,6 +313,8 @@ class HullPressureIntegrator {
                           Wrench& sum);
   // True when the box lies wholly above the highest crest, `reach` above the mean level.
   static bool OutOfReach(const Cluster& c, const Pose& pose, double reach);
+  // The depth [m] of the box's top below the mean level.
+  static double TopDepth(const Cluster& c, const Pose& pose);
   // -1 wholly dry, +1 wholly wet, 0 cut, for a box against the depth field give or take `margin` [m].
   static int Classify(const Cluster& c, const LinearField& depth, double margin = 0);
   // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
@@ -307,9 +325,6 @@ class HullPressureIntegrator {
   template <bool kCalm>
   void IntegrateClusters(std::size_t begin, std::size_t end, const LinearField& depth, const LinearField& head,
                          Wrench& sum, WetSums& calm_wet, PressureStats& stats) const;
-  // The same for a group in waves, decided whole first if it can be.
-  void IntegrateGroup(const Cluster& g, const LinearField& depth, const LinearField& head, Wrench& sum,
-                      PressureStats& stats) const;
   // AddWet for a quadratic head, from the wet set's third moments (SecondSums).
   static void AddWet(const WetSums& sums, const SecondSums& second, const QuadraticField& head, Wrench& sum);
   // A quadratic depth over box `b` and the boxes inside it: its linearisation about b's centre, give or
@@ -327,6 +342,8 @@ class HullPressureIntegrator {
   void IntegrateCalm(const Pose& pose, Wrench& sum, PressureStats& stats) const;
   void IntegrateInWaves(const Pose& pose, const WaveField& waves, double t, Scratch& scratch, Wrench& sum,
                         PressureStats& stats) const;
+  // A space-time expansion about o as the body-frame quadratics of the pose.
+  static StationModel InBodyAxes(const WaveExpansion& e, const Pose& pose);
   // Expands the field about every station of every level a wave (up to `reach` above the mean level)
   // can reach, into body-frame quadratics in `scratch.models`; the mean water motion over the wet ones.
   void ExpandAtStations(const Pose& pose, const WaveField& waves, double t, double reach, Scratch& scratch,
@@ -335,8 +352,23 @@ class HullPressureIntegrator {
   struct StationRun;
   void IntegrateRunInWaves(const StationRun& run, const Pose& pose, double reach, const std::vector<StationModel>& models,
                            Wrench& sum, PressureStats& stats) const;
-  void IntegrateGroupPerCluster(std::size_t group, const Pose& pose, const WaveField& waves, double t, double reach,
-                                Scratch& scratch, Wrench& sum, PressureStats& stats) const;
+  // What the per-cluster mode's stages share in one call.
+  struct PerClusterCall {
+    const Pose& pose;
+    const WaveField& waves;
+    double t, ramp;
+    Scratch& scratch;
+    PressureStats& stats;
+  };
+  // The field linearised about a box's centre, from the exact sum there (with reuse, from its lattice
+  // point's space-time expansion, memoised in `slot` of Scratch::reused_clusters).
+  std::pair<LinearField, LinearField> FieldAbout(const Vec3& centre_B, std::size_t slot, const PerClusterCall& at) const;
+  // Integrates a group whole if it lies wholly deeper than DeepBoxDepths::group by its own first-order
+  // expansion, or a block by its own second-order one (the stations' quadratics, in closed form),
+  // tried only where the box's centre can be that deep: whether it did.
+  bool IntegrateGroupIfDeep(std::size_t group, double reach, const PerClusterCall& at, Wrench& sum) const;
+  bool IntegrateBlockIfDeep(std::size_t block, double reach, const PerClusterCall& at, Wrench& sum) const;
+  void IntegrateGroupPerCluster(std::size_t group, double reach, const PerClusterCall& at, Wrench& sum) const;
   void IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach, Scratch& scratch,
                           Wrench& sum, PressureStats& stats) const;
   // Depth d = z + zeta and head h = z + q linearised about a body point (centre_B, at c_N in the world)
@@ -351,10 +383,11 @@ class HullPressureIntegrator {
   std::vector<std::array<std::size_t, 3>> corners_;
   std::vector<Cluster> clusters_;  // level 0
   std::vector<Cluster> groups_;    // level 1
+  std::vector<Cluster> blocks_;    // level 2 (ranges in groups_): the per-cluster mode's deep boxes
   // The sums of the groups before each (GroupCount() + 1): calm water sums a streak of wholly wet groups
   // as one difference.
   std::vector<WetSums> group_sums_before_;
-  std::vector<SecondSums> cluster_second_, group_second_;  // beside clusters_ and groups_
+  std::vector<SecondSums> cluster_second_, group_second_, block_second_;  // beside clusters_, groups_, blocks_
   // Per cluster, its distinct corners (from cluster_corner_begin_[c] in cluster_corners_) and each of
   // its triangles' corners as indices among them: a cut cluster evaluates its quadratics once a corner.
   std::vector<std::size_t> cluster_corner_begin_;
@@ -380,7 +413,7 @@ class HullPressureIntegrator {
   Radii radii_;  // over the whole hull
   bool per_vertex_ = false;   // waves: the field is summed at every vertex a crest can reach
   bool per_cluster_ = false;  // waves: the field is expanded about every cluster's centre
-  double deep_group_depth_ = 1e300;
+  DeepBoxDepths deep_;
   // Reuse: the lattice point nearest a NED point and the middle of the interval of a time.
   struct ReuseCell {
     std::array<std::int64_t, 4> index;
