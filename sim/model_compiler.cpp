@@ -424,10 +424,23 @@ std::vector<std::size_t> CheapestLevels(const LevelErrors& e, const std::vector<
 struct Reuse {
   double lattice = 0, interval = 0;  // [m], [s]; 0: none (a sea without components)
 };
-Reuse ReuseFor(const hydro::LinearWaveField& sea) {
+// `per_k` and `per_w`: the lattice's spacing over the shortest wave's 1 / k_max and the interval over
+// 1 / w.
+Reuse ReuseFor(const hydro::LinearWaveField& sea, double per_k = 0.1, double per_w = 0.25) {
   const double k_max = MaxWaveNumber(sea), w = sea.MeanCubicFrequency();
-  return k_max > 0 && w > 0 ? Reuse{0.1 / k_max, 0.25 / w} : Reuse{};
+  return k_max > 0 && w > 0 ? Reuse{per_k / k_max, per_w / w} : Reuse{};
 }
+// The per-cluster fallback's lattice and interval are coarser: its first-order expansions already
+// reach a cluster's radius from their point, 0.030 m on the default SWATH, against the lattice's 0.0024 m
+// half diagonal at 0.1 / k_max, and the offsets' error, though its estimate counts it whole, falls on
+// every cluster in a random direction. bench/chop_bench.cpp, Tp 1 s chop (lattice per 1 / k_max,
+// interval per 1 / w: real time, force / moment off the exact evaluation and off the resolved hull):
+// 0.1, 0.25: 78x, 2.45 % / 3.99 %, 1.07 % / 1.43 %; 0.2, 0.25: 85x, 2.45 % / 3.96 %, 1.07 % / 1.40 %;
+// 0.1, 0.5: 87x, 2.55 % / 4.01 %, 1.31 % / 1.57 %; 0.4, 0.5: 97x, 2.57 % / 4.02 %, 1.34 % / 1.60 %;
+// 0.8, 0.5: 95x; 0.4, 0.6: 99x, 1.38 % / 1.72 % resolved; 0.1, 0.75: 1.94 % / 2.04 % resolved, 88x.
+// At 0.4, 0.5 its estimate reads 0.0048 m of head against 0.0050 m (0.0045 m at 0.1, 0.25), and 20
+// fresh sums a step against 41.
+constexpr double kClusterLatticePerK = 0.4, kClusterIntervalPerW = 0.5;
 
 // Levels of detail: 4 to 128 stations about 15 % apart, and one per group, each carrying a band of the
 // components (k ascending, in lanes of four for the SIMD sums): the cheapest choice whose estimated
@@ -495,39 +508,51 @@ WaveModelChoice ChooseFallback(const hydro::TriangleMesh& hull, const hydro::Pos
   // nothing.
   // The clusters' expansions are reused as the stations' are; each is then about a lattice point up to
   // half a cell's diagonal from the centre, which the estimates add to the boxes' radii, and over an
-  // interval of time, whose terms they add too (ReuseFor).
-  const Reuse reuse = ReuseFor(sea);
-  const double lattice_reach = hydro::HullPressureIntegrator::kReuseReachPerLattice * reuse.lattice;
+  // interval of time, whose terms they add too (ReuseFor): the coarse lattice and interval where the
+  // estimate stays within tolerance with them, else the stations' (the 0.5 m facets of the box of
+  // tests/experiments/rao_sweep_test.cpp, out of tolerance either way: its regular waves' k r (w t)^2 / 2
+  // at the coarse interval's ends moved its pitch 13 % off the frequency domain at 6 rad/s).
   // The groups and clusters, and so the radii and edges, are the same in every mode.
   const hydro::HullPressureIntegrator shape(hull, hydro::HullPressureIntegrator::kPerCluster);
   const hydro::HullPressureIntegrator::Radii radii = shape.RadiiWithinReach(rest, reach);
-  // The RMS head error at `depth` of an expansion reaching `second_order` (its cubic remainder) or
-  // `first_order` (its quadratic one) from its point.
-  const auto deep_error = [&](double second_order, double first_order, double depth) {
-    double sum = 0;
-    for (const auto& c : sea.components()) {
-      const double e = c.amplitude * std::exp(-c.k * depth) *
-                       hydro::RelativeWaveModelError(c.k, c.omega, second_order, first_order, reuse.interval);
-      sum += 0.5 * e * e;
-    }
-    return std::sqrt(sum);
+  struct ClusterEstimate {
+    Reuse reuse;
+    hydro::DeepBoxDepths deep;
+    double error = 0;  // [m of head]
   };
-  const auto deep_enough = [&](double second_order, double first_order) {
-    double deep = 0;
-    while (deep < 100 && deep_error(second_order, first_order, deep) > tolerance) deep += 0.01;
-    return deep;
+  const auto estimate = [&](const Reuse& reuse) {
+    const double lattice_reach = hydro::HullPressureIntegrator::kReuseReachPerLattice * reuse.lattice;
+    // The RMS head error at `depth` of an expansion reaching `second_order` (its cubic remainder) or
+    // `first_order` (its quadratic one) from its point.
+    const auto deep_error = [&](double second_order, double first_order, double depth) {
+      double sum = 0;
+      for (const auto& c : sea.components()) {
+        const double e = c.amplitude * std::exp(-c.k * depth) *
+                         hydro::RelativeWaveModelError(c.k, c.omega, second_order, first_order, reuse.interval);
+        sum += 0.5 * e * e;
+      }
+      return std::sqrt(sum);
+    };
+    const auto deep_enough = [&](double second_order, double first_order) {
+      double deep = 0;
+      while (deep < 100 && deep_error(second_order, first_order, deep) > tolerance) deep += 0.01;
+      return deep;
+    };
+    const double group_radius = radii.group + lattice_reach, block_radius = radii.block + lattice_reach;
+    const hydro::DeepBoxDepths deep{deep_enough(0.0, group_radius), deep_enough(block_radius, 0.0)};
+    const double error =
+        std::max({hydro::RmsWaveModelError(sea.components(), 0.0, radii.cluster + lattice_reach, reuse.interval),
+                  deep_error(0.0, group_radius, deep.group), deep_error(block_radius, 0.0, deep.block)});
+    return ClusterEstimate{reuse, deep, error};
   };
-  const double group_radius = radii.group + lattice_reach, block_radius = radii.block + lattice_reach;
-  const hydro::DeepBoxDepths deep{deep_enough(0.0, group_radius), deep_enough(block_radius, 0.0)};
-  const double cluster_error =
-      std::max({hydro::RmsWaveModelError(sea.components(), 0.0, radii.cluster + lattice_reach, reuse.interval),
-                deep_error(0.0, group_radius, deep.group), deep_error(block_radius, 0.0, deep.block)});
+  ClusterEstimate e = estimate(ReuseFor(sea, kClusterLatticePerK, kClusterIntervalPerW));
+  if (e.error > tolerance) e = estimate(ReuseFor(sea));
   const auto clusters = [&] {
-    auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, deep);
-    per_cluster->SetReuse(reuse.lattice, reuse.interval);
-    return WaveModelChoice{per_cluster, "clusters", cluster_error, {}};
+    auto per_cluster = std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerCluster, e.deep);
+    per_cluster->SetReuse(e.reuse.lattice, e.reuse.interval);
+    return WaveModelChoice{per_cluster, "clusters", e.error, {}};
   };
-  if (cluster_error <= tolerance) return clusters();
+  if (e.error <= tolerance) return clusters();
   const double vertex_error = hydro::RmsWaveModelError(sea.components(), 0.0, shape.EdgeLength(rest, reach) / 2);
   if (vertex_error <= 0.25 * tolerance) {
     return {std::make_shared<hydro::HullPressureIntegrator>(hull, hydro::HullPressureIntegrator::kPerVertex), "vertices",

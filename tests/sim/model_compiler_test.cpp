@@ -135,22 +135,24 @@ TEST(ModelCompiler, TheWaveModelIsChosenBySeaAndMesh) {
     EXPECT_GT(m->wave_estimated_error.moment, 0.0);  // measured, not assumed
     EXPECT_LE(m->wave_model_error_m, m->wave_model_tolerance_m);
   }
-  // Stations and clusters alike reuse their expansions over a lattice of 0.1 / k_max, and intervals of
-  // 0.25 / w, w the amplitude-weighted cubic mean frequency: both estimates bound the time terms.
+  // The stations reuse their expansions over a lattice of 0.1 / k_max and intervals of 0.25 / w, w the
+  // amplitude-weighted cubic mean frequency; the clusters over 0.4 / k_max and 0.5 / w (their own
+  // radius dwarfs the lattice's reach): both estimates bound the lattice's and the time's terms.
   for (const auto* m : {swell.get(), chop.get(), short_chop.get()}) {
     const auto* sea = dynamic_cast<const hydro::LinearWaveField*>(m->waves.get());
     ASSERT_NE(sea, nullptr);
-    EXPECT_DOUBLE_EQ(m->pressure->ReuseLattice(), 0.1 / sea->components().back().k);
+    const bool clusters = m == short_chop.get();
+    EXPECT_DOUBLE_EQ(m->pressure->ReuseLattice(), (clusters ? 0.4 : 0.1) / sea->components().back().k);
     double w_max = 0;
     for (const auto& c : sea->components()) w_max = std::max(w_max, c.omega);
-    EXPECT_NEAR(m->pressure->ReuseInterval(), 0.25 / sea->MeanCubicFrequency(), 1e-12);
+    EXPECT_NEAR(m->pressure->ReuseInterval(), (clusters ? 0.5 : 0.25) / sea->MeanCubicFrequency(), 1e-12);
     EXPECT_GT(m->pressure->ReuseInterval(), 0.4 / w_max);  // JONSWAP's tail is light
   }
   EXPECT_GT(chop->wave_stations, swell->wave_stations);
   EXPECT_EQ(short_chop->wave_method, "clusters");
   EXPECT_EQ(static_cast<std::size_t>(short_chop->wave_points), short_chop->pressure->ClusterCount());
   // The clusters' estimate takes the radii of the part a crest can reach (0.030 m, where the whole
-  // hull's, half of it dry deck, is 0.142 m): the clusters' estimate is within tolerance (0.0045 m of
+  // hull's, half of it dry deck, is 0.142 m): the clusters' estimate is within tolerance (0.0048 m of
   // head against 0.0050 m), so they serve before the vertices, which are slower. Over the whole hull it
   // read 0.0166 m.
   EXPECT_LE(short_chop->wave_model_error_m, short_chop->wave_model_tolerance_m);
