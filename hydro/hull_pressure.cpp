@@ -494,6 +494,22 @@ template <bool kHeadIsDepth>
   }
 }
 
+template <class Field>
+[[gnu::always_inline]] inline void HullPressureIntegrator::ClipCluster(std::size_t ci, const Field& depth,
+                                                                      const Field& head, Wrench& sum) const {
+  std::array<double, 3 * kTrianglesPerCluster> d_at, h_at;
+  const std::size_t first = cluster_corner_begin_[ci], count = cluster_corner_begin_[ci + 1] - first;
+  for (std::size_t k = 0; k < count; ++k) {
+    d_at[k] = depth.At(cluster_corners_[first + k]);
+    h_at[k] = head.At(cluster_corners_[first + k]);
+  }
+  for (std::size_t i = clusters_[ci].begin; i < clusters_[ci].end; ++i) {
+    const auto& corner = triangle_corner_[i];
+    AddTriangle<false>(triangles_[i], {d_at[corner[0]], d_at[corner[1]], d_at[corner[2]]},
+                       {h_at[corner[0]], h_at[corner[1]], h_at[corner[2]]}, sum);
+  }
+}
+
 namespace {
 // Adds the sums of the wholly wet boxes [begin, end) of a sequence: one box's own (`own(i)`), or the
 // difference of the sequence's running sums (`before[i]`, the sums of the boxes before i). Consecutive
@@ -530,12 +546,14 @@ void HullPressureIntegrator::IntegrateClusters(std::size_t begin, std::size_t en
       continue;
     }
     ++stats.clipped_clusters;
-    for (std::size_t i = c.begin; i < c.end; ++i) {
-      const Triangle& tri = triangles_[i];
-      const std::array<double, 3> d{depth.At(tri.r[0]), depth.At(tri.r[1]), depth.At(tri.r[2])};
-      const std::array<double, 3> h =
-          kCalm ? d : std::array<double, 3>{head.At(tri.r[0]), head.At(tri.r[1]), head.At(tri.r[2])};
-      AddTriangle<kCalm>(tri, d, h, sum);
+    if constexpr (kCalm) {
+      for (std::size_t i = c.begin; i < c.end; ++i) {
+        const Triangle& tri = triangles_[i];
+        const std::array<double, 3> d{depth.At(tri.r[0]), depth.At(tri.r[1]), depth.At(tri.r[2])};
+        AddTriangle<true>(tri, d, d, sum);
+      }
+    } else {
+      ClipCluster(ci, depth, head, sum);
     }
     stats.clipped_triangles += c.end - c.begin;
   }
@@ -930,17 +948,7 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
         continue;
       }
       ++stats.clipped_clusters;
-      std::array<double, 3 * kTrianglesPerCluster> d_at, h_at;
-      const std::size_t first = cluster_corner_begin_[ci], count = cluster_corner_begin_[ci + 1] - first;
-      for (std::size_t k = 0; k < count; ++k) {
-        d_at[k] = depth.At(cluster_corners_[first + k]);
-        h_at[k] = head.At(cluster_corners_[first + k]);
-      }
-      for (std::size_t i = c.begin; i < c.end; ++i) {
-        const auto& corner = triangle_corner_[i];
-        AddTriangle<false>(triangles_[i], {d_at[corner[0]], d_at[corner[1]], d_at[corner[2]]},
-                           {h_at[corner[0]], h_at[corner[1]], h_at[corner[2]]}, sum);
-      }
+      ClipCluster(ci, depth, head, sum);
       stats.clipped_triangles += c.end - c.begin;
     }
   }
@@ -1003,8 +1011,8 @@ void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveFiel
 
 // The exact field and its gradient at a box's centre, for seas whose shortest waves are short for the
 // hull's groups.
-std::pair<HullPressureIntegrator::LinearField, HullPressureIntegrator::LinearField> HullPressureIntegrator::FieldAbout(
-    const Vec3& centre_B, std::size_t slot, const PerClusterCall& at) const {
+HullPressureIntegrator::CentreWaves HullPressureIntegrator::WavesAbout(const Vec3& centre_B, std::size_t slot,
+                                                                       const PerClusterCall& at) const {
   const Pose& pose = at.pose;
   const WaveField& waves = at.waves;
   ++at.stats.wave_expansions;
@@ -1015,12 +1023,12 @@ std::pair<HullPressureIntegrator::LinearField, HullPressureIntegrator::LinearFie
     if (Recall(reused, waves, cell, ComponentBand{}, true, at.stats, [&](WaveExpansionInTime* e) {
           return waves.ExpandToFirstOrderInTimeOnLattice(PointOf(cell), at.scratch.lattice_rows, e);
         })) {
-      return Linearise(reused.expansion.FirstOrderAt(at.t, at.ramp, c_N), c_N, centre_B, pose);
+      return {reused.expansion.FirstOrderAt(at.t, at.ramp, c_N), c_N, centre_B};
     }
   }
   ++at.stats.fresh_expansions;
   const WaveExpansion e = waves.ExpandToFirstOrder(c_N, at.t);  // about c_N itself
-  return Linearise({e.elevation, e.elevation_gradient, e.head, e.head_gradient}, c_N, centre_B, pose);
+  return {{e.elevation, e.elevation_gradient, e.head, e.head_gradient}, c_N, centre_B};
 }
 
 bool HullPressureIntegrator::IntegrateGroupIfDeep(std::size_t group, double reach, const PerClusterCall& at,
@@ -1030,10 +1038,11 @@ bool HullPressureIntegrator::IntegrateGroupIfDeep(std::size_t group, double reac
   // Its linearised depth over the box is at most the depth at its top, at most z there plus the highest
   // crest: a box shallower than that is not expanded at all.
   if (TopDepth(b, at.pose) + reach < deep) return false;
-  const auto [depth, head] = FieldAbout(b.centre, clusters_.size() + group, at);
+  const CentreWaves waves = WavesAbout(b.centre, clusters_.size() + group, at);
+  const LinearField depth = waves.Depth(at.pose.R_NB);
   if (depth.At(b.centre) - depth.gradient.cwiseAbs().dot(b.half) < deep) return false;
   ++at.stats.wet_groups;
-  AddWet(b.sums, head, sum);
+  AddWet(b.sums, waves.Head(at.pose.R_NB), sum);
   return true;
 }
 
@@ -1088,18 +1097,24 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, double 
       ++at.stats.dry_clusters;
       continue;
     }
-    const auto [depth, head] = FieldAbout(c.centre, ci, at);
-    IntegrateClusters<false>(ci, ci + 1, depth, head, sum, unused, at.stats);
+    const CentreWaves waves = WavesAbout(c.centre, ci, at);
+    const LinearField depth = waves.Depth(at.pose.R_NB);
+    if (Classify(c, depth) < 0) {
+      ++at.stats.dry_clusters;
+      continue;
+    }
+    IntegrateClusters<false>(ci, ci + 1, depth, waves.Head(at.pose.R_NB), sum, unused, at.stats);
   }
 }
 
-std::pair<HullPressureIntegrator::LinearField, HullPressureIntegrator::LinearField> HullPressureIntegrator::Linearise(
-    const WaveValues& v, const Vec3& c_N, const Vec3& centre_B, const Pose& pose) {
-  const Mat3& R = pose.R_NB;
-  const Vec3 depth_gradient_B = R.transpose() * Vec3(v.elevation_gradient.x(), v.elevation_gradient.y(), 1.0);
-  const Vec3 head_gradient_B = R.transpose() * (v.head_gradient + Vec3::UnitZ());
-  return {LinearField{depth_gradient_B, c_N.z() + v.elevation - depth_gradient_B.dot(centre_B)},
-          LinearField{head_gradient_B, c_N.z() + v.head - head_gradient_B.dot(centre_B)}};
+HullPressureIntegrator::LinearField HullPressureIntegrator::CentreWaves::Depth(const Mat3& R_NB) const {
+  const Vec3 gradient_B = R_NB.transpose() * Vec3(v.elevation_gradient.x(), v.elevation_gradient.y(), 1.0);
+  return {gradient_B, c_N.z() + v.elevation - gradient_B.dot(centre_B)};
+}
+
+HullPressureIntegrator::LinearField HullPressureIntegrator::CentreWaves::Head(const Mat3& R_NB) const {
+  const Vec3 gradient_B = R_NB.transpose() * (v.head_gradient + Vec3::UnitZ());
+  return {gradient_B, c_N.z() + v.head - gradient_B.dot(centre_B)};
 }
 
 Wrench HullPressureIntegrator::PressureWrenchReference(const Pose& pose, double rho_g, const WaveField& waves,

@@ -322,6 +322,10 @@ class HullPressureIntegrator {
   // Integrates clusters_[begin, end) under one linear depth and head, each decided whole if it can be,
   // else triangle by triangle. In calm water (one exact field for all) the wholly wet ones go into
   // calm_wet, for one AddWet at the end.
+  // Clips and integrates cluster `ci` triangle by triangle, its depth and head (linear or quadratic
+  // fields) evaluated once a distinct corner.
+  template <class Field>
+  void ClipCluster(std::size_t ci, const Field& depth, const Field& head, Wrench& sum) const;
   template <bool kCalm>
   void IntegrateClusters(std::size_t begin, std::size_t end, const LinearField& depth, const LinearField& head,
                          Wrench& sum, WetSums& calm_wet, PressureStats& stats) const;
@@ -360,21 +364,26 @@ class HullPressureIntegrator {
     Scratch& scratch;
     PressureStats& stats;
   };
-  // The field linearised about a box's centre, from the exact sum there (with reuse, from its lattice
-  // point's space-time expansion, memoised in `slot` of Scratch::reused_clusters).
-  std::pair<LinearField, LinearField> FieldAbout(const Vec3& centre_B, std::size_t slot, const PerClusterCall& at) const;
+  // The waves' values and gradients at a box's centre (centre_B, at c_N in the world), and from them
+  // the depth d = z + zeta and the head h = z + q linearised about it in body coordinates: the depth
+  // first, as a dry box needs no head.
+  struct CentreWaves {
+    WaveValues v;
+    Vec3 c_N, centre_B;
+    LinearField Depth(const Mat3& R_NB) const;
+    LinearField Head(const Mat3& R_NB) const;
+  };
+  // From the exact sum there (with reuse, from its lattice point's space-time expansion, memoised in
+  // `slot` of Scratch::reused_clusters).
+  CentreWaves WavesAbout(const Vec3& centre_B, std::size_t slot, const PerClusterCall& at) const;
   // Integrates a group whole if it lies wholly deeper than DeepBoxDepths::group by its own first-order
   // expansion, or a block by its own second-order one (the stations' quadratics, in closed form),
-  // tried only where the box's centre can be that deep: whether it did.
+  // tried only where the box's top can be that deep: whether it did.
   bool IntegrateGroupIfDeep(std::size_t group, double reach, const PerClusterCall& at, Wrench& sum) const;
   bool IntegrateBlockIfDeep(std::size_t block, double reach, const PerClusterCall& at, Wrench& sum) const;
   void IntegrateGroupPerCluster(std::size_t group, double reach, const PerClusterCall& at, Wrench& sum) const;
   void IntegratePerVertex(const Pose& pose, const WaveField& waves, double t, double reach, Scratch& scratch,
                           Wrench& sum, PressureStats& stats) const;
-  // Depth d = z + zeta and head h = z + q linearised about a body point (centre_B, at c_N in the world)
-  // from the waves' values there, in body coordinates.
-  static std::pair<LinearField, LinearField> Linearise(const WaveValues& v, const Vec3& c_N, const Vec3& centre_B,
-                                                       const Pose& pose);
 
   std::vector<Vec3> vertices_B_;  // [m] the mesh's vertices, shared by its triangles
   std::vector<Triangle> triangles_;
