@@ -165,7 +165,7 @@ TEST(ModelCompiler, TheWaveModelIsAlsoMeasuredAgainstTheHullResolvedForTheWaves)
   // evaluation at the vertices interpolates their head badly, and the compiler measures against the
   // hull subdivided three times as well (16 states, sim/model_compiler.cpp). Measured: the exact
   // evaluation 2.2 % / 2.3 % off it (force / moment, over the waves' own), which the run warns of; the
-  // clusters 1.4 % / 1.9 %, within issue 13's 2 % (3.3 % / 3.4 % off the exact evaluation itself).
+  // clusters 1.5 % / 1.5 %, within issue 13's 2 % (3.5 % / 3.4 % off the exact evaluation itself).
   // Tp 3 s waves are long for the facets: nothing to subdivide, and the two measurements are one.
   const auto short_chop = SwathInChop(1.0), swell = SwathInChop(3.0);
   EXPECT_EQ(short_chop->wave_resolving_subdivisions, 3);
