@@ -319,13 +319,13 @@ class HullPressureIntegrator {
   static int Classify(const Cluster& c, const LinearField& depth, double margin = 0);
   // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
   static void AddWet(const WetSums& sums, const LinearField& head, Wrench& sum);
-  // Integrates clusters_[begin, end) under one linear depth and head, each decided whole if it can be,
-  // else triangle by triangle. In calm water (one exact field for all) the wholly wet ones go into
-  // calm_wet, for one AddWet at the end.
   // Clips and integrates cluster `ci` triangle by triangle, its depth and head (linear or quadratic
   // fields) evaluated once a distinct corner.
   template <class Field>
   void ClipCluster(std::size_t ci, const Field& depth, const Field& head, Wrench& sum) const;
+  // Integrates clusters_[begin, end) under one linear depth and head, each decided whole if it can be,
+  // else triangle by triangle. In calm water (one exact field for all) the wholly wet ones go into
+  // calm_wet, for one AddWet at the end.
   template <bool kCalm>
   void IntegrateClusters(std::size_t begin, std::size_t end, const LinearField& depth, const LinearField& head,
                          Wrench& sum, WetSums& calm_wet, PressureStats& stats) const;
@@ -346,7 +346,8 @@ class HullPressureIntegrator {
   void IntegrateCalm(const Pose& pose, Wrench& sum, PressureStats& stats) const;
   void IntegrateInWaves(const Pose& pose, const WaveField& waves, double t, Scratch& scratch, Wrench& sum,
                         PressureStats& stats) const;
-  // A space-time expansion about o as the body-frame quadratics of the pose.
+  // An expansion about its origin (a station, a block's centre, or their lattice point) as the
+  // body-frame quadratics of the pose.
   static StationModel InBodyAxes(const WaveExpansion& e, const Pose& pose);
   // Expands the field about every station of every level a wave (up to `reach` above the mean level)
   // can reach, into body-frame quadratics in `scratch.models`; the mean water motion over the wet ones.
