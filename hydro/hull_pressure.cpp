@@ -744,24 +744,24 @@ bool HullPressureIntegrator::Recall(Scratch::Reused& reused, const WaveField& wa
   return rates;
 }
 
-WaveExpansion HullPressureIntegrator::ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at,
-                                                    const WaveField& waves, double t, Scratch* reuse,
-                                                    PressureStats& stats) const {
+WaveExpansion HullPressureIntegrator::ExpandBandAbout(const Vec3& at, std::size_t begin, std::size_t end,
+                                                      double radius, const WaveField& waves, double t,
+                                                      Scratch& scratch, Scratch::Reused* reused,
+                                                      PressureStats& stats) const {
   ++stats.wave_expansions;
-  if (reuse) {
-    Scratch::Reused& reused = reuse->reused[level.offset + s];
+  if (reused) {
     const ReuseCell cell = CellOf(at, t);
     // The band's depth from the lattice point, so that the memo's key determines it: the station is
     // within half a diagonal of it.
-    const ComponentBand band{level.begin, level.end, cell.point.z() - level.radius[s] - ReuseReach()};
-    if (Recall(reused, waves, cell, band, false, stats, [&](WaveExpansionInTime* e) {
-          return waves.ExpandBandInTimeOnLattice(PointOf(cell), band, reuse->lattice_rows, e);
+    const ComponentBand band{begin, end, cell.point.z() - radius - ReuseReach()};
+    if (Recall(*reused, waves, cell, band, false, stats, [&](WaveExpansionInTime* e) {
+          return waves.ExpandBandInTimeOnLattice(PointOf(cell), band, scratch.lattice_rows, e);
         })) {
-      return reused.expansion.At(t, waves.Ramp(t));
+      return reused->expansion.At(t, waves.Ramp(t));
     }
   }
   ++stats.fresh_expansions;
-  return waves.ExpandBand(at, t, ComponentBand{level.begin, level.end, at.z() - level.radius[s]});
+  return waves.ExpandBand(at, t, ComponentBand{begin, end, at.z() - radius});
 }
 
 namespace {
@@ -815,7 +815,9 @@ void HullPressureIntegrator::ExpandAtStations(const Pose& pose, const WaveField&
         model = StationModel{};
         continue;
       }
-      const WaveExpansion e = ExpandStation(level, s, at, waves, t, ReuseLattice() > 0 ? &scratch : nullptr, stats);
+      Scratch::Reused* reused = ReuseLattice() > 0 ? &scratch.reused[level.offset + s] : nullptr;
+      const WaveExpansion e =
+          ExpandBandAbout(at, level.begin, level.end, level.radius[s], waves, t, scratch, reused, stats);
       model = InBodyAxes(e, pose);
       // A wet station: the water moves the hull there. With reuse the velocity is its expansion's point's,
       // up to 0.087 rad of the shortest wave away (the velocity's gradient is not summed).
@@ -1046,29 +1048,18 @@ bool HullPressureIntegrator::IntegrateGroupIfDeep(std::size_t group, double reac
   return true;
 }
 
-bool HullPressureIntegrator::IntegrateBlockIfDeep(std::size_t block, double reach, const PerClusterCall& at, Wrench& sum) const {
+bool HullPressureIntegrator::IntegrateBlockIfDeep(std::size_t block, double reach, const PerClusterCall& at,
+                                                  Wrench& sum) const {
   const Cluster& b = blocks_[block];
   const Pose& pose = at.pose;
   const Vec3 c_N = pose.R_NB * b.centre + pose.p_NB_N;
   if (TopDepth(b, pose) + reach < deep_.block) return false;  // as a group's
   // The field to second order about the block's centre (with reuse, its lattice point's space-time
   // expansion, memoised after the groups' slots), without the components decayed at its top.
-  ++at.stats.wave_expansions;
-  WaveExpansion e;
-  bool recalled = false;
-  if (ReuseLattice() > 0) {
-    const ReuseCell cell = CellOf(c_N, at.t);
-    Scratch::Reused& reused = at.scratch.reused_clusters[clusters_.size() + groups_.size() + block];
-    const ComponentBand band{0, static_cast<std::size_t>(-1), cell.point.z() - b.radius - ReuseReach()};
-    recalled = Recall(reused, at.waves, cell, band, false, at.stats, [&](WaveExpansionInTime* x) {
-      return at.waves.ExpandBandInTimeOnLattice(PointOf(cell), band, at.scratch.lattice_rows, x);
-    });
-    if (recalled) e = reused.expansion.At(at.t, at.ramp);
-  }
-  if (!recalled) {
-    ++at.stats.fresh_expansions;
-    e = at.waves.ExpandBand(c_N, at.t, ComponentBand{0, static_cast<std::size_t>(-1), c_N.z() - b.radius});
-  }
+  Scratch::Reused* reused =
+      ReuseLattice() > 0 ? &at.scratch.reused_clusters[clusters_.size() + groups_.size() + block] : nullptr;
+  const WaveExpansion e = ExpandBandAbout(c_N, 0, static_cast<std::size_t>(-1), b.radius, at.waves, at.t, at.scratch,
+                                          reused, at.stats);
   const StationModel model = InBodyAxes(e, pose);
   const Mat3& R = pose.R_NB;
   QuadraticField depth{{pose.p_NB_N.z(), R(2, 0), R(2, 1), R(2, 2)}};  // z, linear

@@ -460,11 +460,13 @@ class HullPressureIntegrator {
   template <class ExpandInTime>
   bool Recall(Scratch::Reused& reused, const WaveField& waves, const ReuseCell& cell, const ComponentBand& band,
               bool first_order, PressureStats& stats, const ExpandInTime& expand) const;
-  // The expansion of station `s` of `level` at NED point `at` (with reuse, of its lattice point,
-  // memoised in its slot of `reuse->reused`, its fresh sums from `reuse->lattice_rows`; null without
-  // reuse).
-  WaveExpansion ExpandStation(const DetailLevel& level, std::size_t s, const Vec3& at, const WaveField& waves, double t,
-                              Scratch* reuse, PressureStats& stats) const;
+  // The second-order expansion of components [begin, end) at NED point `at`, for a station or box
+  // reaching `radius` from it (the components decayed there left out): with reuse, of its lattice
+  // point, memoised in `reused` (its slot in `scratch`; null without reuse), its fresh sums from
+  // `scratch.lattice_rows`.
+  WaveExpansion ExpandBandAbout(const Vec3& at, std::size_t begin, std::size_t end, double radius,
+                                const WaveField& waves, double t, Scratch& scratch, Scratch::Reused* reused,
+                                PressureStats& stats) const;
 };
 
 // Bound on the difference between the wave model the integrator uses and the exact sum of components,
