@@ -9,6 +9,7 @@ add_library(vesselsim_hydro
   mass_properties.cpp
   free_surface_clip.cpp
   hull_pressure.cpp
+  cluster_clip.cpp
   hydrostatics.cpp
   added_mass.cpp
   hull_drag.cpp
@@ -31,11 +32,11 @@ add_library(vesselsim::hydro ALIAS vesselsim_hydro)
 target_include_directories(vesselsim_hydro PUBLIC include)
 target_link_libraries(vesselsim_hydro PUBLIC vesselsim_base Eigen3::Eigen PRIVATE vesselsim_warnings)
 
-# The wave sums' AVX2 build (wave_sums.hpp): only its own file gets -mavx2 -mfma, and it runs only on
-# a CPU that has them.
+# The AVX2 builds of the wave sums (wave_sums.hpp) and of the cluster clipping (cluster_clip.hpp): only
+# their own files get -mavx2 -mfma, and they run only on a CPU that has them.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
-  target_sources(vesselsim_hydro PRIVATE wave_sums_avx2.cpp)
-  set_source_files_properties(wave_sums_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_sources(vesselsim_hydro PRIVATE wave_sums_avx2.cpp cluster_clip_avx2.cpp)
+  set_source_files_properties(wave_sums_avx2.cpp cluster_clip_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   target_compile_definitions(vesselsim_hydro PRIVATE VESSELSIM_HAVE_AVX2_WAVE_SUMS)
   target_link_libraries(vesselsim_hydro PRIVATE PkgConfig::SLEEF)
 endif()

@@ -108,7 +108,7 @@ HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, const
   BuildGroups(group_ends);
   BuildBlocks(block_ends);
   BuildSecondSums();
-  BuildClusterCorners();
+  BuildClusterLanes();
   std::size_t offset = 0;
   for (const WaveLevel& l : levels) {
     DetailLevel level = PlaceStations(l.stations);
@@ -280,26 +280,23 @@ void HullPressureIntegrator::BuildSecondSums() {
   }
 }
 
-void HullPressureIntegrator::BuildClusterCorners() {
-  triangle_corner_.resize(triangles_.size());
-  for (const Cluster& c : clusters_) {
-    const std::size_t begin = cluster_corners_.size();
-    cluster_corner_begin_.push_back(begin);
-    std::vector<std::size_t> seen;  // mesh vertex indices of this cluster's corners
-    for (std::size_t i = c.begin; i < c.end; ++i) {
+void HullPressureIntegrator::BuildClusterLanes() {
+  cluster_lanes_.assign(clusters_.size(), detail::ClusterLanes{});
+  for (std::size_t ci = 0; ci < clusters_.size(); ++ci) {
+    detail::ClusterLanes& lanes = cluster_lanes_[ci];
+    for (std::size_t i = clusters_[ci].begin; i < clusters_[ci].end; ++i) {
+      const Triangle& tri = triangles_[i];
+      const std::size_t lane = i - clusters_[ci].begin;
       for (std::size_t k = 0; k < 3; ++k) {
-        const std::size_t v = corners_[i][k];
-        auto it = std::find(seen.begin(), seen.end(), v);
-        if (it == seen.end()) {
-          seen.push_back(v);
-          cluster_corners_.push_back(vertices_B_[v]);
-          it = seen.end() - 1;
-        }
-        triangle_corner_[i][k] = static_cast<std::uint8_t>(it - seen.begin());
+        lanes.x[k][lane] = tri.r[k].x();
+        lanes.y[k][lane] = tri.r[k].y();
+        lanes.z[k][lane] = tri.r[k].z();
       }
+      lanes.sx[lane] = tri.S.x();
+      lanes.sy[lane] = tri.S.y();
+      lanes.sz[lane] = tri.S.z();
     }
   }
-  cluster_corner_begin_.push_back(cluster_corners_.size());
 }
 
 void HullPressureIntegrator::SetBands(const std::vector<std::pair<std::size_t, std::size_t>>& bands) {
@@ -494,19 +491,22 @@ template <bool kHeadIsDepth>
   }
 }
 
-template <class Field>
-[[gnu::always_inline]] inline void HullPressureIntegrator::ClipCluster(std::size_t ci, const Field& depth,
-                                                                      const Field& head, Wrench& sum) const {
-  std::array<double, 3 * kTrianglesPerCluster> d_at, h_at;
-  const std::size_t first = cluster_corner_begin_[ci], count = cluster_corner_begin_[ci + 1] - first;
-  for (std::size_t k = 0; k < count; ++k) {
-    d_at[k] = depth.At(cluster_corners_[first + k]);
-    h_at[k] = head.At(cluster_corners_[first + k]);
-  }
-  for (std::size_t i = clusters_[ci].begin; i < clusters_[ci].end; ++i) {
-    const auto& corner = triangle_corner_[i];
-    AddTriangle<false>(triangles_[i], {d_at[corner[0]], d_at[corner[1]], d_at[corner[2]]},
-                       {h_at[corner[0]], h_at[corner[1]], h_at[corner[2]]}, sum);
+void HullPressureIntegrator::ClipCluster(std::size_t ci, const LinearField& depth, const LinearField& head,
+                                         detail::ClipSums& clip) const {
+  const std::array<double, 4> d{depth.value, depth.gradient.x(), depth.gradient.y(), depth.gradient.z()};
+  const std::array<double, 4> h{head.value, head.gradient.x(), head.gradient.y(), head.gradient.z()};
+  detail::ClipLinear(cluster_lanes_[ci], d.data(), h.data(), clip);
+}
+
+void HullPressureIntegrator::ClipCluster(std::size_t ci, const QuadraticField& depth, const QuadraticField& head,
+                                         detail::ClipSums& clip) const {
+  detail::ClipQuadratic(cluster_lanes_[ci], depth.c.data(), head.c.data(), clip);
+}
+
+void HullPressureIntegrator::AddClipped(const detail::ClipSums& clip, Wrench& sum) {
+  for (std::size_t i = 0; i < detail::ClusterLanes::kLanes; ++i) {
+    sum.force_B += Vec3(clip.fx[i], clip.fy[i], clip.fz[i]);
+    sum.torque_B += Vec3(clip.tx[i], clip.ty[i], clip.tz[i]);
   }
 }
 
@@ -525,35 +525,25 @@ void AddStreak(Sums& to, const std::vector<Sums>& before, std::size_t begin, std
 }
 }  // namespace
 
-template <bool kCalm>
-void HullPressureIntegrator::IntegrateClusters(std::size_t begin, std::size_t end, const LinearField& depth,
-                                               const LinearField& head, Wrench& sum, WetSums& calm_wet,
-                                               PressureStats& stats) const {
+void HullPressureIntegrator::IntegrateCalmClusters(std::size_t begin, std::size_t end, const LinearField& z,
+                                                   Wrench& sum, WetSums& calm_wet, PressureStats& stats) const {
   for (std::size_t ci = begin; ci < end; ++ci) {
     const Cluster& c = clusters_[ci];
-    const int state = Classify(c, depth);
+    const int state = Classify(c, z);
     if (state < 0) {
       ++stats.dry_clusters;
       continue;
     }
     if (state > 0) {
       ++stats.wet_clusters;
-      if constexpr (kCalm) {
-        calm_wet += c.sums;
-      } else {
-        AddWet(c.sums, head, sum);
-      }
+      calm_wet += c.sums;
       continue;
     }
     ++stats.clipped_clusters;
-    if constexpr (kCalm) {
-      for (std::size_t i = c.begin; i < c.end; ++i) {
-        const Triangle& tri = triangles_[i];
-        const std::array<double, 3> d{depth.At(tri.r[0]), depth.At(tri.r[1]), depth.At(tri.r[2])};
-        AddTriangle<true>(tri, d, d, sum);
-      }
-    } else {
-      ClipCluster(ci, depth, head, sum);
+    for (std::size_t i = c.begin; i < c.end; ++i) {
+      const Triangle& tri = triangles_[i];
+      const std::array<double, 3> d{z.At(tri.r[0]), z.At(tri.r[1]), z.At(tri.r[2])};
+      AddTriangle<true>(tri, d, d, sum);
     }
     stats.clipped_triangles += c.end - c.begin;
   }
@@ -597,7 +587,7 @@ void HullPressureIntegrator::IntegrateCalm(const Pose& pose, Wrench& sum, Pressu
       ++stats.dry_groups;
       continue;
     }
-    IntegrateClusters<true>(groups_[g].begin, groups_[g].end, z, z, sum, calm_wet, stats);  // cut
+    IntegrateCalmClusters(groups_[g].begin, groups_[g].end, z, sum, calm_wet, stats);  // cut
   }
   AddStreak(calm_wet, group_sums_before_, streak, groups_.size(), own);
   AddWet(calm_wet, z, sum);
@@ -620,7 +610,8 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
       scratch.lattice_rows.SetSpan(lattice_span_);
       scratch.crests.resize(groups_.size());
     }
-    const PerClusterCall at{pose, waves, t, waves.Ramp(t), scratch, stats};  // the ramp once: a virtual call
+    detail::ClipSums clip;
+    const PerClusterCall at{pose, waves, t, waves.Ramp(t), scratch, clip, stats};  // the ramp once: a virtual call
     for (std::size_t b = 0; b < blocks_.size(); ++b) {
       // A block below the depth where even the peak's waves have mostly died away (the SWATH's
       // pontoons in Tp 1 s chop) takes one expansion for its groups.
@@ -654,10 +645,13 @@ void HullPressureIntegrator::IntegrateInWaves(const Pose& pose, const WaveField&
         IntegrateGroupPerCluster(g, crest, at, sum);
       }
     }
+    AddClipped(clip, sum);
     return;
   }
   ExpandAtStations(pose, waves, t, reach, scratch, stats);
-  for (const StationRun& run : runs_) IntegrateRunInWaves(run, pose, reach, scratch.models, sum, stats);
+  detail::ClipSums clip;
+  for (const StationRun& run : runs_) IntegrateRunInWaves(run, pose, reach, scratch.models, sum, clip, stats);
+  AddClipped(clip, sum);
 }
 
 void HullPressureIntegrator::SetReuse(double lattice, double interval) {
@@ -886,7 +880,7 @@ void HullPressureIntegrator::AddWet(const WetSums& w, const SecondSums& second, 
 
 void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Pose& pose, double reach,
                                                  const std::vector<StationModel>& models, Wrench& sum,
-                                                 PressureStats& stats) const {
+                                                 detail::ClipSums& clip, PressureStats& stats) const {
   // d = z + zeta and h = z + q, z = w . r + p_z exactly, the waves from the run's station on each level
   // (zero from a station too high for any crest, ExpandAtStations).
   if (OutOfReach(run.box, pose, reach)) {
@@ -950,7 +944,7 @@ void HullPressureIntegrator::IntegrateRunInWaves(const StationRun& run, const Po
         continue;
       }
       ++stats.clipped_clusters;
-      ClipCluster(ci, depth, head, sum);
+      ClipCluster(ci, depth, head, clip);
       stats.clipped_triangles += c.end - c.begin;
     }
   }
@@ -1081,7 +1075,6 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, double 
                                                       Wrench& sum) const {
   const Cluster& g = groups_[group];
   if (IntegrateGroupIfDeep(group, reach, at, sum)) return;
-  WetSums unused;  // waves: each wet cluster takes its own AddWet
   for (std::size_t ci = g.begin; ci < g.end; ++ci) {
     const Cluster& c = clusters_[ci];
     if (OutOfReach(c, at.pose, reach)) {
@@ -1090,11 +1083,19 @@ void HullPressureIntegrator::IntegrateGroupPerCluster(std::size_t group, double 
     }
     const CentreWaves waves = WavesAbout(c.centre, ci, at);
     const LinearField depth = waves.Depth(at.pose.R_NB);
-    if (Classify(c, depth) < 0) {
+    const int state = Classify(c, depth);
+    if (state < 0) {
       ++at.stats.dry_clusters;
       continue;
     }
-    IntegrateClusters<false>(ci, ci + 1, depth, waves.Head(at.pose.R_NB), sum, unused, at.stats);
+    if (state > 0) {
+      ++at.stats.wet_clusters;
+      AddWet(c.sums, waves.Head(at.pose.R_NB), sum);
+      continue;
+    }
+    ++at.stats.clipped_clusters;
+    ClipCluster(ci, depth, waves.Head(at.pose.R_NB), at.clip);
+    at.stats.clipped_triangles += c.end - c.begin;
   }
 }
 

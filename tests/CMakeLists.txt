@@ -38,6 +38,7 @@ vesselsim_test_suite(vesselsim_hydro_tests unit
   hydro/added_mass_test.cpp
   hydro/linear_waves_test.cpp
   hydro/wave_sums_test.cpp
+  hydro/cluster_clip_test.cpp
   hydro/hull_drag_test.cpp
   hydro/thruster_test.cpp
   hydro/water_quality_test.cpp

@@ -63,6 +63,7 @@
 #include <utility>
 #include <vector>
 
+#include "vesselsim/hydro/cluster_clip.hpp"
 #include "vesselsim/hydro/free_surface_clip.hpp"
 #include "vesselsim/hydro/triangle_mesh.hpp"
 #include "vesselsim/hydro/wave_field.hpp"
@@ -128,8 +129,8 @@ class HullPressureIntegrator {
   struct QuadraticField {
     std::array<double, 10> c{};
     QuadraticField& operator+=(const QuadraticField& o);
-    // Factored by x, y, z: nine products and short chains of sums (a cut cluster's corners take most of
-    // the stations mode's evaluations, bench/chop_bench.cpp).
+    // Factored by x, y, z: nine products and short chains of sums; a cut cluster's lanes take the same
+    // order (cluster_clip_kernel.inl).
     double At(const Vec3& r) const {
       const double x = r.x(), y = r.y(), z = r.z();
       const double ax = c[1] + c[4] * x + (c[7] * y + c[8] * z), ay = c[2] + c[5] * y + c[9] * z, az = c[3] + c[6] * z;
@@ -319,16 +320,17 @@ class HullPressureIntegrator {
   static int Classify(const Cluster& c, const LinearField& depth, double margin = 0);
   // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
   static void AddWet(const WetSums& sums, const LinearField& head, Wrench& sum);
-  // Clips and integrates cluster `ci` triangle by triangle, its depth and head (linear or quadratic
-  // fields) evaluated once a distinct corner.
-  template <class Field>
-  void ClipCluster(std::size_t ci, const Field& depth, const Field& head, Wrench& sum) const;
-  // Integrates clusters_[begin, end) under one linear depth and head, each decided whole if it can be,
-  // else triangle by triangle. In calm water (one exact field for all) the wholly wet ones go into
-  // calm_wet, for one AddWet at the end.
-  template <bool kCalm>
-  void IntegrateClusters(std::size_t begin, std::size_t end, const LinearField& depth, const LinearField& head,
-                         Wrench& sum, WetSums& calm_wet, PressureStats& stats) const;
+  // Clips and integrates cluster `ci` triangle by triangle under a linear or quadratic depth and head,
+  // its triangles one a lane (cluster_clip.hpp), into the lanes' running sums; AddClipped adds those.
+  void ClipCluster(std::size_t ci, const LinearField& depth, const LinearField& head, detail::ClipSums& clip) const;
+  void ClipCluster(std::size_t ci, const QuadraticField& depth, const QuadraticField& head,
+                   detail::ClipSums& clip) const;
+  static void AddClipped(const detail::ClipSums& clip, Wrench& sum);
+  // Integrates clusters_[begin, end) in calm water (z the one exact depth and head), each decided whole
+  // if it can be, else triangle by triangle; the wholly wet ones go into calm_wet, for one AddWet at the
+  // end.
+  void IntegrateCalmClusters(std::size_t begin, std::size_t end, const LinearField& z, Wrench& sum, WetSums& calm_wet,
+                             PressureStats& stats) const;
   // AddWet for a quadratic head, from the wet set's third moments (SecondSums).
   static void AddWet(const WetSums& sums, const SecondSums& second, const QuadraticField& head, Wrench& sum);
   // A quadratic depth over box `b` and the boxes inside it: its linearisation about b's centre, give or
@@ -356,13 +358,14 @@ class HullPressureIntegrator {
   // The groups of one run in the stations mode, from their stations' quadratics.
   struct StationRun;
   void IntegrateRunInWaves(const StationRun& run, const Pose& pose, double reach, const std::vector<StationModel>& models,
-                           Wrench& sum, PressureStats& stats) const;
+                           Wrench& sum, detail::ClipSums& clip, PressureStats& stats) const;
   // What the per-cluster mode's stages share in one call.
   struct PerClusterCall {
     const Pose& pose;
     const WaveField& waves;
     double t, ramp;
     Scratch& scratch;
+    detail::ClipSums& clip;  // the cut clusters', added once at the end of the call
     PressureStats& stats;
   };
   // The waves' values and gradients at a box's centre (centre_B, at c_N in the world), and from them
@@ -398,12 +401,9 @@ class HullPressureIntegrator {
   // as one difference.
   std::vector<WetSums> group_sums_before_;
   std::vector<SecondSums> cluster_second_, group_second_, block_second_;  // beside clusters_, groups_, blocks_
-  // Per cluster, its distinct corners (from cluster_corner_begin_[c] in cluster_corners_) and each of
-  // its triangles' corners as indices among them: a cut cluster evaluates its quadratics once a corner.
-  std::vector<std::size_t> cluster_corner_begin_;
-  std::vector<Vec3> cluster_corners_;
-  std::vector<std::array<std::uint8_t, 3>> triangle_corner_;  // beside triangles_
-  void BuildClusterCorners();
+  // Per cluster, its triangles one a lane, for the clipping of a cut cluster (ClipCluster).
+  std::vector<detail::ClusterLanes> cluster_lanes_;
+  void BuildClusterLanes();
   std::vector<DetailLevel> levels_;
   // Groups that have the same station on every level share one quadratic depth and head, and their
   // wholly wet parts are summed before one closed-form integration. A run wholly dry or wholly wet as a
