@@ -108,7 +108,7 @@ HullPressureIntegrator::HullPressureIntegrator(const TriangleMesh& mesh_B, const
   BuildGroups(group_ends);
   BuildBlocks(block_ends);
   BuildSecondSums();
-  BuildClusterLanes();
+  BuildClusterClipping();
   std::size_t offset = 0;
   for (const WaveLevel& l : levels) {
     DetailLevel level = PlaceStations(l.stations);
@@ -280,10 +280,13 @@ void HullPressureIntegrator::BuildSecondSums() {
   }
 }
 
-void HullPressureIntegrator::BuildClusterLanes() {
+void HullPressureIntegrator::BuildClusterClipping() {
   cluster_lanes_.assign(clusters_.size(), detail::ClusterLanes{});
+  triangle_corner_.resize(triangles_.size());
   for (std::size_t ci = 0; ci < clusters_.size(); ++ci) {
     detail::ClusterLanes& lanes = cluster_lanes_[ci];
+    cluster_corner_begin_.push_back(cluster_corners_.size());
+    std::vector<std::size_t> seen;  // mesh vertex indices of this cluster's corners
     for (std::size_t i = clusters_[ci].begin; i < clusters_[ci].end; ++i) {
       const Triangle& tri = triangles_[i];
       const std::size_t lane = i - clusters_[ci].begin;
@@ -291,12 +294,28 @@ void HullPressureIntegrator::BuildClusterLanes() {
         lanes.x[k][lane] = tri.r[k].x();
         lanes.y[k][lane] = tri.r[k].y();
         lanes.z[k][lane] = tri.r[k].z();
+        const std::size_t v = corners_[i][k];
+        auto it = std::find(seen.begin(), seen.end(), v);
+        if (it == seen.end()) {
+          seen.push_back(v);
+          cluster_corners_.push_back(vertices_B_[v]);
+          it = seen.end() - 1;
+        }
+        triangle_corner_[i][k] = static_cast<std::uint8_t>(it - seen.begin());
       }
       lanes.sx[lane] = tri.S.x();
       lanes.sy[lane] = tri.S.y();
       lanes.sz[lane] = tri.S.z();
     }
   }
+  cluster_corner_begin_.push_back(cluster_corners_.size());
+}
+
+detail::ClusterCorners HullPressureIntegrator::CornersOf(std::size_t ci) const {
+  const Cluster& c = clusters_[ci];
+  const std::size_t first = cluster_corner_begin_[ci];
+  return {triangles_.data() + c.begin, c.end - c.begin, cluster_corners_.data() + first,
+          cluster_corner_begin_[ci + 1] - first, triangle_corner_.data() + c.begin};
 }
 
 void HullPressureIntegrator::SetBands(const std::vector<std::pair<std::size_t, std::size_t>>& bands) {
@@ -439,68 +458,24 @@ void HullPressureIntegrator::AddWet(const WetSums& w, const LinearField& head, W
   sum.torque_B += 12.0 * (w.Mq * head.gradient - head.value * w.m);
 }
 
-// Inlined into the cluster loop so the running sums stay in registers (bench/decay_run_bench.cpp).
-template <bool kHeadIsDepth>
-[[gnu::always_inline]] inline void HullPressureIntegrator::AddTriangle(const Triangle& tri,
-                                                                      const std::array<double, 3>& d,
-                                                                      const std::array<double, 3>& h,
-                                                                      Wrench& sum) {
-  // Accumulates 3 F and 12 M (the constant factors are applied once, in PressureWrench()).
-  const int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
-  if (wet == 0) return;
-  // The whole triangle: 3F = -S sum(h), 12M = -(sum h_i r_i + sum(h) sum(r)) x S.
-  const double hsum = h[0] + h[1] + h[2];
-  const Vec3 arm_full = h[0] * tri.r[0] + h[1] * tri.r[1] + h[2] * tri.r[2] + hsum * tri.sum;
-  if (wet == 3) {
-    sum.force_B -= tri.S * hsum;
-    sum.torque_B -= arm_full.cross(tri.S);
-    return;
-  }
-  // The waterline (d = 0) cuts off the corner at the odd vertex a: p on edge a-b, q on edge a-c, with
-  // p - a = s1 (b - a), q - a = s2 (c - a), so the corner triangle (a, p, q) has vector area s1 s2 S
-  // and heads (h_a, h_a + s1 (h_b - h_a), h_a + s2 (h_c - h_a)). When a is wet the corner is the wet
-  // part; when a is dry the wet part is the whole triangle less the corner, exactly, because h is
-  // linear over the whole triangle.
-  const bool lone_wet = wet == 1;
-  const int ia = ((d[0] > 0) == lone_wet) ? 0 : ((d[1] > 0) == lone_wet) ? 1 : 2;
-  const int ib = ia == 2 ? 0 : ia + 1, ic = ia == 0 ? 2 : ia - 1;
-  const double s1 = d[ia] / (d[ia] - d[ib]), s2 = d[ia] / (d[ia] - d[ic]);
-  const Vec3& a = tri.r[ia];
-  const Vec3 ab = s1 * (tri.r[ib] - a), ac = s2 * (tri.r[ic] - a);  // p = a + ab, q = a + ac
-  const double ha = h[ia];
-  const Vec3 S_corner = (s1 * s2) * tri.S;
-  double corner_sum;
-  Vec3 arm_corner;
-  if constexpr (kHeadIsDepth) {
-    // In calm water h = d, which is zero at p and q: arm = h_a a + h_a (a + p + q).
-    corner_sum = ha;
-    arm_corner = ha * (4.0 * a + ab + ac);
-  } else {
-    const double hp = ha + s1 * (h[ib] - ha), hq = ha + s2 * (h[ic] - ha);
-    corner_sum = ha + hp + hq;
-    arm_corner = ha * a + hp * (a + ab) + hq * (a + ac) + corner_sum * (3.0 * a + ab + ac);
-  }
-  const Vec3 force_corner = S_corner * corner_sum;
-  const Vec3 torque_corner = arm_corner.cross(S_corner);
-  if (lone_wet) {
-    sum.force_B -= force_corner;
-    sum.torque_B -= torque_corner;
-  } else {
-    sum.force_B -= tri.S * hsum - force_corner;
-    sum.torque_B -= arm_full.cross(tri.S) - torque_corner;
-  }
-}
-
 void HullPressureIntegrator::ClipCluster(std::size_t ci, const LinearField& depth, const LinearField& head,
                                          detail::ClipSums& clip) const {
   const std::array<double, 4> d{depth.value, depth.gradient.x(), depth.gradient.y(), depth.gradient.z()};
   const std::array<double, 4> h{head.value, head.gradient.x(), head.gradient.y(), head.gradient.z()};
-  detail::ClipLinear(cluster_lanes_[ci], d.data(), h.data(), clip);
+  if (detail::HaveSimdWaveSums()) {
+    detail::ClipLinearAvx2(cluster_lanes_[ci], d.data(), h.data(), clip);
+  } else {
+    detail::ClipLinearPortable(CornersOf(ci), d.data(), h.data(), clip);
+  }
 }
 
 void HullPressureIntegrator::ClipCluster(std::size_t ci, const QuadraticField& depth, const QuadraticField& head,
                                          detail::ClipSums& clip) const {
-  detail::ClipQuadratic(cluster_lanes_[ci], depth.c.data(), head.c.data(), clip);
+  if (detail::HaveSimdWaveSums()) {
+    detail::ClipQuadraticAvx2(cluster_lanes_[ci], depth.c.data(), head.c.data(), clip);
+  } else {
+    detail::ClipQuadraticPortable(CornersOf(ci), depth.c.data(), head.c.data(), clip);
+  }
 }
 
 void HullPressureIntegrator::AddClipped(const detail::ClipSums& clip, Wrench& sum) {
@@ -543,7 +518,7 @@ void HullPressureIntegrator::IntegrateCalmClusters(std::size_t begin, std::size_
     for (std::size_t i = c.begin; i < c.end; ++i) {
       const Triangle& tri = triangles_[i];
       const std::array<double, 3> d{z.At(tri.r[0]), z.At(tri.r[1]), z.At(tri.r[2])};
-      AddTriangle<true>(tri, d, d, sum);
+      detail::AddClippedTriangle<true>(tri.r, tri.sum, tri.S, d, d, sum.force_B, sum.torque_B);
     }
     stats.clipped_triangles += c.end - c.begin;
   }
@@ -998,7 +973,7 @@ void HullPressureIntegrator::IntegratePerVertex(const Pose& pose, const WaveFiel
         d[k] = scratch.z[j] + scratch.zeta[j];
         h[k] = scratch.z[j] + scratch.q[j];
       }
-      AddTriangle<false>(tri, d, h, sum);
+      detail::AddClippedTriangle<false>(tri.r, tri.sum, tri.S, d, h, sum.force_B, sum.torque_B);
     }
     stats.clipped_triangles += clusters_[ci].end - clusters_[ci].begin;
   }

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -24,7 +25,11 @@ namespace {
 using detail::ClipSums;
 using detail::ClusterLanes;
 
-using Clip = void (*)(const ClusterLanes&, const double*, const double*, ClipSums&);
+using detail::ClipTriangle;
+using detail::ClusterCorners;
+
+// Either build on one cluster, given both of its views.
+using Clip = void (*)(const ClusterLanes&, const ClusterCorners&, const double*, const double*, ClipSums&);
 
 double FieldAt(const std::vector<double>& c, const Vec3& r) {
   const double x = r.x(), y = r.y(), z = r.z();
@@ -65,6 +70,37 @@ struct Case {
   std::vector<double> depth, head;
 };
 
+// The portable build's view: the triangles whole, their distinct corners (found by position) and each
+// triangle's corners among them.
+struct CornersView {
+  std::vector<ClipTriangle> triangles;
+  std::vector<Vec3> corners;
+  std::vector<std::array<std::uint8_t, 3>> corner_of;
+  ClusterCorners View() const {
+    return {triangles.data(), triangles.size(), corners.data(), corners.size(), corner_of.data()};
+  }
+};
+
+CornersView CornersOf(const Case& c) {
+  CornersView v;
+  for (const auto& r : c.triangles) {
+    ClipTriangle tri;
+    tri.r = r;
+    tri.S = 0.5 * (r[1] - r[0]).cross(r[2] - r[0]);
+    tri.sum = r[0] + r[1] + r[2];
+    v.triangles.push_back(tri);
+    std::array<std::uint8_t, 3> of;
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::size_t j = 0;
+      while (j < v.corners.size() && v.corners[j] != r[k]) ++j;
+      if (j == v.corners.size()) v.corners.push_back(r[k]);
+      of[k] = static_cast<std::uint8_t>(j);
+    }
+    v.corner_of.push_back(of);
+  }
+  return v;
+}
+
 ClusterLanes LanesOf(const Case& c) {
   ClusterLanes lanes{};
   for (std::size_t i = 0; i < c.triangles.size(); ++i) {
@@ -94,6 +130,7 @@ std::vector<Case> Cases(int coefficients, std::mt19937& rng) {
     for (int i = 0; i < count; ++i) {
       std::array<Vec3, 3> r;
       for (Vec3& p : r) p = centre + 0.1 * Vec3(u(rng), u(rng), u(rng));
+      if (i > 0) r[0] = c.triangles[0][1];  // sharing a corner, as a mesh's neighbours do
       c.triangles.push_back(r);
     }
     for (int k = 0; k < coefficients; ++k) {
@@ -119,7 +156,8 @@ void ExpectMatchesReference(Clip clip, int coefficients) {
       (wet == 0 ? dry : wet == 3 ? whole : cut) += 1;
     }
     ClipSums sums;
-    clip(LanesOf(c), c.depth.data(), c.head.data(), sums);
+    const CornersView corners = CornersOf(c);
+    clip(LanesOf(c), corners.View(), c.depth.data(), c.head.data(), sums);
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::size_t i = 0; i < ClusterLanes::kLanes; ++i) {
       f += Vec3(sums.fx[i], sums.fy[i], sums.fz[i]);
@@ -136,14 +174,22 @@ void ExpectMatchesReference(Clip clip, int coefficients) {
 }
 
 TEST(ClusterClip, PortableBuildGivesTheClippedTrianglesWrench) {
-  ExpectMatchesReference(detail::ClipLinearPortable, 4);
-  ExpectMatchesReference(detail::ClipQuadraticPortable, 10);
+  ExpectMatchesReference([](const ClusterLanes&, const ClusterCorners& corners, const double* d, const double* h,
+                            ClipSums& sums) { detail::ClipLinearPortable(corners, d, h, sums); },
+                         4);
+  ExpectMatchesReference([](const ClusterLanes&, const ClusterCorners& corners, const double* d, const double* h,
+                            ClipSums& sums) { detail::ClipQuadraticPortable(corners, d, h, sums); },
+                         10);
 }
 
 TEST(ClusterClip, Avx2BuildGivesTheClippedTrianglesWrench) {
   if (!detail::HaveSimdWaveSums()) GTEST_SKIP() << "this CPU or build has no AVX2+FMA kernels";
-  ExpectMatchesReference(detail::ClipLinearAvx2, 4);
-  ExpectMatchesReference(detail::ClipQuadraticAvx2, 10);
+  ExpectMatchesReference([](const ClusterLanes& lanes, const ClusterCorners&, const double* d, const double* h,
+                            ClipSums& sums) { detail::ClipLinearAvx2(lanes, d, h, sums); },
+                         4);
+  ExpectMatchesReference([](const ClusterLanes& lanes, const ClusterCorners&, const double* d, const double* h,
+                            ClipSums& sums) { detail::ClipQuadraticAvx2(lanes, d, h, sums); },
+                         10);
 }
 
 TEST(ClusterClip, SumsAccumulateOverCalls) {
@@ -151,10 +197,13 @@ TEST(ClusterClip, SumsAccumulateOverCalls) {
   std::mt19937 rng(7);
   const std::vector<Case> cases = Cases(10, rng);
   ClipSums both, first, second;
-  detail::ClipQuadratic(LanesOf(cases[1]), cases[1].depth.data(), cases[1].head.data(), both);
-  detail::ClipQuadratic(LanesOf(cases[2]), cases[2].depth.data(), cases[2].head.data(), both);
-  detail::ClipQuadratic(LanesOf(cases[1]), cases[1].depth.data(), cases[1].head.data(), first);
-  detail::ClipQuadratic(LanesOf(cases[2]), cases[2].depth.data(), cases[2].head.data(), second);
+  const auto clip = [&](const Case& c, ClipSums& sums) {
+    detail::ClipQuadraticPortable(CornersOf(c).View(), c.depth.data(), c.head.data(), sums);
+  };
+  clip(cases[1], both);
+  clip(cases[2], both);
+  clip(cases[1], first);
+  clip(cases[2], second);
   for (std::size_t i = 0; i < ClusterLanes::kLanes; ++i) {
     EXPECT_DOUBLE_EQ(both.fz[i], first.fz[i] + second.fz[i]);
     EXPECT_DOUBLE_EQ(both.tx[i], first.tx[i] + second.tx[i]);

@@ -129,13 +129,9 @@ class HullPressureIntegrator {
   struct QuadraticField {
     std::array<double, 10> c{};
     QuadraticField& operator+=(const QuadraticField& o);
-    // Factored by x, y, z: nine products and short chains of sums; a cut cluster's lanes take the same
-    // order (cluster_clip_kernel.inl).
-    double At(const Vec3& r) const {
-      const double x = r.x(), y = r.y(), z = r.z();
-      const double ax = c[1] + c[4] * x + (c[7] * y + c[8] * z), ay = c[2] + c[5] * y + c[9] * z, az = c[3] + c[6] * z;
-      return (c[0] + x * ax) + (y * ay + z * az);
-    }
+    // Factored by x, y, z: nine products and short chains of sums (detail::FieldAt, which a cut
+    // cluster's lanes take too).
+    double At(const Vec3& r) const { return detail::FieldAt<10>(c.data(), r.x(), r.y(), r.z()); }
   };
   // One station's expansion of its level's components as body-frame quadratics: elevation zeta and
   // dynamic head q.
@@ -242,11 +238,7 @@ class HullPressureIntegrator {
   std::size_t GroupCount() const { return groups_.size(); }
 
  private:
-  struct Triangle {
-    std::array<Vec3, 3> r;   // [m] body frame
-    Vec3 S = Vec3::Zero();   // [m^2] vector area
-    Vec3 sum = Vec3::Zero(); // [m] r0 + r1 + r2
-  };
+  using Triangle = detail::ClipTriangle;  // in the body frame
   // Closed-form sums of a wholly wet set of triangles (see above).
   struct WetSums {
     Vec3 S = Vec3::Zero();    // sum of vector areas [m^2]
@@ -307,18 +299,13 @@ class HullPressureIntegrator {
   void BuildBlocks(const std::vector<std::size_t>& ends);
   void BuildSecondSums();
   DetailLevel PlaceStations(int stations) const;
-  // Adds 3 F and 12 M (per unit rho g) of one triangle with vertex depths d and heads h; kHeadIsDepth
-  // when h = d (calm water).
-  template <bool kHeadIsDepth>
-  static void AddTriangle(const Triangle& tri, const std::array<double, 3>& d, const std::array<double, 3>& h,
-                          Wrench& sum);
   // True when the box lies wholly above the highest crest, `reach` above the mean level.
   static bool OutOfReach(const Cluster& c, const Pose& pose, double reach);
   // The depth [m] of the box's top below the mean level.
   static double TopDepth(const Cluster& c, const Pose& pose);
   // -1 wholly dry, +1 wholly wet, 0 cut, for a box against the depth field give or take `margin` [m].
   static int Classify(const Cluster& c, const LinearField& depth, double margin = 0);
-  // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of AddTriangle).
+  // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of detail::AddClippedTriangle).
   static void AddWet(const WetSums& sums, const LinearField& head, Wrench& sum);
   // Clips and integrates cluster `ci` triangle by triangle under a linear or quadratic depth and head,
   // its triangles one a lane (cluster_clip.hpp), into the lanes' running sums; AddClipped adds those.
@@ -401,9 +388,15 @@ class HullPressureIntegrator {
   // as one difference.
   std::vector<WetSums> group_sums_before_;
   std::vector<SecondSums> cluster_second_, group_second_, block_second_;  // beside clusters_, groups_, blocks_
-  // Per cluster, its triangles one a lane, for the clipping of a cut cluster (ClipCluster).
+  // For the clipping of a cut cluster (ClipCluster): per cluster its triangles one a lane, for the AVX2
+  // build; and for the portable one, its distinct corners (from cluster_corner_begin_[c] in
+  // cluster_corners_) and each of its triangles' corners as indices among them.
   std::vector<detail::ClusterLanes> cluster_lanes_;
-  void BuildClusterLanes();
+  std::vector<std::size_t> cluster_corner_begin_;
+  std::vector<Vec3> cluster_corners_;
+  std::vector<std::array<std::uint8_t, 3>> triangle_corner_;  // beside triangles_
+  void BuildClusterClipping();
+  detail::ClusterCorners CornersOf(std::size_t ci) const;
   std::vector<DetailLevel> levels_;
   // Groups that have the same station on every level share one quadratic depth and head, and their
   // wholly wet parts are summed before one closed-form integration. A run wholly dry or wholly wet as a
