@@ -1,5 +1,5 @@
 // The AVX2 + FMA build of the cluster clipping (cluster_clip.hpp): compiled with -mavx2 -mfma and
-// called only when the CPU has both.
+// called only when the CPU has both. It includes no Eigen (cluster_lanes.hpp).
 //
 // Per triangle, the rule of AddClippedTriangle: the whole triangle 3F = -S sum(h),
 // 12M = -(sum h_i r_i + sum(h) sum(r)) x S; the waterline d = 0 cuts off the corner at the odd vertex
@@ -7,8 +7,8 @@
 // part when a is the lone wet corner, and the whole less it when a is the lone dry one (h is linear over
 // the triangle). Here every lane takes both, weighted: whole x [wet >= 2] + corner x (+1 one wet, -1
 // two wet, 0 else), so the lanes never branch. The corner's fractions divide by 1 where no corner is
-// cut, so every weighted term is finite.
-#include "vesselsim/hydro/cluster_clip.hpp"
+// cut, so for finite fields every weighted term is finite (a zero weight multiplies; it masks nothing).
+#include "vesselsim/hydro/cluster_lanes.hpp"
 
 #include <cstring>
 

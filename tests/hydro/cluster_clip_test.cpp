@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <random>
@@ -137,8 +138,13 @@ std::vector<Case> Cases(int coefficients, std::mt19937& rng) {
       c.depth.push_back(k == 0 ? 0.05 * u(rng) : k == 3 ? 1.0 + 0.2 * u(rng) : 0.3 * u(rng));
       c.head.push_back(k == 0 ? 0.1 * u(rng) : u(rng));
     }
-    // A corner exactly on the waterline (d = 0 is dry for both): the depth's constant moved to it.
-    if (n % 7 == 0) c.depth[0] -= FieldAt(c.depth, c.triangles[0][1]);
+    // A corner exactly on the waterline (d = 0 is dry for all): d = z - z_corner, which every order of
+    // evaluation (factored, with FMA or not) gives as exactly 0 there.
+    if (n % 7 == 0) {
+      std::fill(c.depth.begin(), c.depth.end(), 0.0);
+      c.depth[0] = -c.triangles[0][1].z();
+      c.depth[3] = 1.0;
+    }
     cases.push_back(c);
   }
   return cases;
@@ -192,22 +198,31 @@ TEST(ClusterClip, Avx2BuildGivesTheClippedTrianglesWrench) {
                          10);
 }
 
-TEST(ClusterClip, SumsAccumulateOverCalls) {
-  // The integrator keeps one ClipSums over a whole evaluation: a second cluster adds to the first's.
+// The integrator keeps one ClipSums over a whole evaluation: a second cluster adds to the first's,
+// lane by lane.
+void ExpectSumsAccumulate(Clip clip) {
   std::mt19937 rng(7);
   const std::vector<Case> cases = Cases(10, rng);
   ClipSums both, first, second;
-  const auto clip = [&](const Case& c, ClipSums& sums) {
-    detail::ClipQuadraticPortable(CornersOf(c).View(), c.depth.data(), c.head.data(), sums);
+  const auto run = [&](const Case& c, ClipSums& sums) {
+    clip(LanesOf(c), CornersOf(c).View(), c.depth.data(), c.head.data(), sums);
   };
-  clip(cases[1], both);
-  clip(cases[2], both);
-  clip(cases[1], first);
-  clip(cases[2], second);
+  run(cases[1], both);
+  run(cases[2], both);
+  run(cases[1], first);
+  run(cases[2], second);
   for (std::size_t i = 0; i < ClusterLanes::kLanes; ++i) {
     EXPECT_DOUBLE_EQ(both.fz[i], first.fz[i] + second.fz[i]);
     EXPECT_DOUBLE_EQ(both.tx[i], first.tx[i] + second.tx[i]);
   }
+}
+
+TEST(ClusterClip, SumsAccumulateOverCalls) {
+  ExpectSumsAccumulate([](const ClusterLanes&, const ClusterCorners& corners, const double* d, const double* h,
+                          ClipSums& sums) { detail::ClipQuadraticPortable(corners, d, h, sums); });
+  if (!detail::HaveSimdWaveSums()) GTEST_SKIP() << "this CPU or build has no AVX2+FMA kernels";
+  ExpectSumsAccumulate([](const ClusterLanes& lanes, const ClusterCorners&, const double* d, const double* h,
+                          ClipSums& sums) { detail::ClipQuadraticAvx2(lanes, d, h, sums); });
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "vesselsim/hydro/cluster_lanes.hpp"
 #include "vesselsim/hydro/geometry.hpp"
 
 namespace vesselsim::hydro::detail {
@@ -66,15 +67,6 @@ template <bool kHeadIsDepth>
   }
 }
 
-// Up to kLanes triangles of one cluster, structure of arrays: corner k of lane i at (x[k][i], y[k][i],
-// z[k][i]) [m], vector area (sx[i], sy[i], sz[i]) [m^2]. Lanes past the cluster's triangles are all zero
-// (no area: they add nothing).
-struct alignas(32) ClusterLanes {
-  static constexpr std::size_t kLanes = 4;
-  double x[3][kLanes], y[3][kLanes], z[3][kLanes];
-  double sx[kLanes], sy[kLanes], sz[kLanes];
-};
-
 // A hull triangle in body coordinates.
 struct ClipTriangle {
   std::array<Vec3, 3> r;   // [m]
@@ -82,9 +74,10 @@ struct ClipTriangle {
   Vec3 sum = Vec3::Zero(); // [m] r0 + r1 + r2
 };
 
-// The same cluster for the portable build, which evaluates the fields once a distinct corner (6.7 for
-// the 12 lane corners of a SWATH's cut cluster) and reads each triangle whole: its `count` triangles,
-// its `corner_count` distinct corners, and per triangle its corners' indices among them.
+// A cluster as the portable build reads it (the AVX2 one reads its ClusterLanes): the fields once a
+// distinct corner (6.7 for the 12 lane corners of a SWATH's cut cluster), each triangle whole. Its
+// `count` triangles, its `corner_count` distinct corners, and per triangle its corners' indices among
+// them.
 struct ClusterCorners {
   const ClipTriangle* triangles = nullptr;
   std::size_t count = 0;
@@ -92,26 +85,6 @@ struct ClusterCorners {
   std::size_t corner_count = 0;
   const std::array<std::uint8_t, 3>* corner_of = nullptr;
 };
-
-// Per lane, the running 3 F and 12 M of the clipped triangles (hull_pressure.cpp applies the factors);
-// summed over the lanes once a call of the integrator (HullPressureIntegrator::AddClipped).
-struct alignas(32) ClipSums {
-  double fx[ClusterLanes::kLanes]{}, fy[ClusterLanes::kLanes]{}, fz[ClusterLanes::kLanes]{};
-  double tx[ClusterLanes::kLanes]{}, ty[ClusterLanes::kLanes]{}, tz[ClusterLanes::kLanes]{};
-};
-
-// The fields: linear, f = c0 + c1 x + c2 y + c3 z (4 coefficients), or quadratic, HullPressureIntegrator::
-// QuadraticField's c0 ... c9, evaluated in the same factored order. T is double, or the AVX2 build's
-// vector of lanes (its own instantiation: no inline function is shared between the two builds).
-template <int kCoefficients, class T>
-[[gnu::always_inline]] inline T FieldAt(const double* c, T x, T y, T z) {
-  if constexpr (kCoefficients == 4) {
-    return c[1] * x + c[2] * y + c[3] * z + c[0];
-  } else {
-    const T ax = c[1] + c[4] * x + (c[7] * y + c[8] * z), ay = c[2] + c[5] * y + c[9] * z, az = c[3] + c[6] * z;
-    return (c[0] + x * ax) + (y * ay + z * az);
-  }
-}
 
 // The two builds, into `sums`: the portable one triangle by triangle with AddClippedTriangle, and the
 // branch-free one on AVX2 + FMA lanes, to be called only where the CPU has them (wave_sums.hpp's
@@ -122,7 +95,5 @@ template <int kCoefficients, class T>
 // into Vec3s, wait on store forwarding).
 void ClipLinearPortable(const ClusterCorners& cluster, const double* depth, const double* head, ClipSums& sums);
 void ClipQuadraticPortable(const ClusterCorners& cluster, const double* depth, const double* head, ClipSums& sums);
-void ClipLinearAvx2(const ClusterLanes& lanes, const double* depth, const double* head, ClipSums& sums);
-void ClipQuadraticAvx2(const ClusterLanes& lanes, const double* depth, const double* head, ClipSums& sums);
 
 }  // namespace vesselsim::hydro::detail

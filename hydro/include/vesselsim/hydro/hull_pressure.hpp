@@ -105,6 +105,8 @@ struct DeepBoxDepths {
 class HullPressureIntegrator {
  public:
   static constexpr int kTrianglesPerCluster = 4;  // chosen by bench/decay_run_bench.cpp
+  // A cluster's triangles fill at most the lanes of its clipping (cluster_lanes.hpp).
+  static_assert(kTrianglesPerCluster <= static_cast<int>(detail::ClusterLanes::kLanes));
   // A group holds at most kTrianglesPerCluster x kClustersPerGroup triangles (a k-d leaf, SortTriangles).
   static constexpr int kClustersPerGroup = 8;
   static constexpr int kDefaultStations = 4;  // wave expansions per step (bench/wave_run_bench.cpp)
@@ -307,8 +309,9 @@ class HullPressureIntegrator {
   static int Classify(const Cluster& c, const LinearField& depth, double margin = 0);
   // Adds the closed form of wholly wet sums under a linear head (in the 3F, 12M units of detail::AddClippedTriangle).
   static void AddWet(const WetSums& sums, const LinearField& head, Wrench& sum);
-  // Clips and integrates cluster `ci` triangle by triangle under a linear or quadratic depth and head,
-  // its triangles one a lane (cluster_clip.hpp), into the lanes' running sums; AddClipped adds those.
+  // Clips and integrates cut cluster `ci` under a linear or quadratic depth and head (cluster_clip.hpp:
+  // on AVX2 its triangles one a lane, else triangle by triangle) into `clip`; AddClipped adds those
+  // sums to a wrench.
   void ClipCluster(std::size_t ci, const LinearField& depth, const LinearField& head, detail::ClipSums& clip) const;
   void ClipCluster(std::size_t ci, const QuadraticField& depth, const QuadraticField& head,
                    detail::ClipSums& clip) const;
