@@ -281,19 +281,32 @@ void HullPressureIntegrator::BuildSecondSums() {
 }
 
 void HullPressureIntegrator::BuildClusterClipping() {
-  cluster_lanes_.assign(clusters_.size(), detail::ClusterLanes{});
+  // The CPU decides once which build clips, and so which of the two views of a cluster is kept.
+  simd_clipping_ = detail::HaveSimdWaveSums();
+  if (simd_clipping_) {
+    cluster_lanes_.assign(clusters_.size(), detail::ClusterLanes{});
+    for (std::size_t ci = 0; ci < clusters_.size(); ++ci) {
+      for (std::size_t i = clusters_[ci].begin; i < clusters_[ci].end; ++i) {
+        const Triangle& tri = triangles_[i];
+        const std::size_t lane = i - clusters_[ci].begin;
+        for (std::size_t k = 0; k < 3; ++k) {
+          cluster_lanes_[ci].x[k][lane] = tri.r[k].x();
+          cluster_lanes_[ci].y[k][lane] = tri.r[k].y();
+          cluster_lanes_[ci].z[k][lane] = tri.r[k].z();
+        }
+        cluster_lanes_[ci].sx[lane] = tri.S.x();
+        cluster_lanes_[ci].sy[lane] = tri.S.y();
+        cluster_lanes_[ci].sz[lane] = tri.S.z();
+      }
+    }
+    return;
+  }
   triangle_corner_.resize(triangles_.size());
-  for (std::size_t ci = 0; ci < clusters_.size(); ++ci) {
-    detail::ClusterLanes& lanes = cluster_lanes_[ci];
+  for (const Cluster& c : clusters_) {
     cluster_corner_begin_.push_back(cluster_corners_.size());
     std::vector<std::size_t> seen;  // mesh vertex indices of this cluster's corners
-    for (std::size_t i = clusters_[ci].begin; i < clusters_[ci].end; ++i) {
-      const Triangle& tri = triangles_[i];
-      const std::size_t lane = i - clusters_[ci].begin;
+    for (std::size_t i = c.begin; i < c.end; ++i) {
       for (std::size_t k = 0; k < 3; ++k) {
-        lanes.x[k][lane] = tri.r[k].x();
-        lanes.y[k][lane] = tri.r[k].y();
-        lanes.z[k][lane] = tri.r[k].z();
         const std::size_t v = corners_[i][k];
         auto it = std::find(seen.begin(), seen.end(), v);
         if (it == seen.end()) {
@@ -303,9 +316,6 @@ void HullPressureIntegrator::BuildClusterClipping() {
         }
         triangle_corner_[i][k] = static_cast<std::uint8_t>(it - seen.begin());
       }
-      lanes.sx[lane] = tri.S.x();
-      lanes.sy[lane] = tri.S.y();
-      lanes.sz[lane] = tri.S.z();
     }
   }
   cluster_corner_begin_.push_back(cluster_corners_.size());
@@ -462,7 +472,7 @@ void HullPressureIntegrator::ClipCluster(std::size_t ci, const LinearField& dept
                                          detail::ClipSums& clip) const {
   const std::array<double, 4> d{depth.value, depth.gradient.x(), depth.gradient.y(), depth.gradient.z()};
   const std::array<double, 4> h{head.value, head.gradient.x(), head.gradient.y(), head.gradient.z()};
-  if (detail::HaveSimdWaveSums()) {
+  if (simd_clipping_) {
     detail::ClipLinearAvx2(cluster_lanes_[ci], d.data(), h.data(), clip);
   } else {
     detail::ClipLinearPortable(CornersOf(ci), d.data(), h.data(), clip);
@@ -471,7 +481,7 @@ void HullPressureIntegrator::ClipCluster(std::size_t ci, const LinearField& dept
 
 void HullPressureIntegrator::ClipCluster(std::size_t ci, const QuadraticField& depth, const QuadraticField& head,
                                          detail::ClipSums& clip) const {
-  if (detail::HaveSimdWaveSums()) {
+  if (simd_clipping_) {
     detail::ClipQuadraticAvx2(cluster_lanes_[ci], depth.c.data(), head.c.data(), clip);
   } else {
     detail::ClipQuadraticPortable(CornersOf(ci), depth.c.data(), head.c.data(), clip);

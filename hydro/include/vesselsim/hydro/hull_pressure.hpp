@@ -391,9 +391,10 @@ class HullPressureIntegrator {
   // as one difference.
   std::vector<WetSums> group_sums_before_;
   std::vector<SecondSums> cluster_second_, group_second_, block_second_;  // beside clusters_, groups_, blocks_
-  // For the clipping of a cut cluster (ClipCluster): per cluster its triangles one a lane, for the AVX2
-  // build; and for the portable one, its distinct corners (from cluster_corner_begin_[c] in
-  // cluster_corners_) and each of its triangles' corners as indices among them.
+  // For the clipping of a cut cluster (ClipCluster), one of two views, as the CPU has AVX2 + FMA
+  // (simd_clipping_) or not: per cluster its triangles one a lane; or its distinct corners (from
+  // cluster_corner_begin_[c] in cluster_corners_) and each of its triangles' corners as indices among them.
+  bool simd_clipping_ = false;
   std::vector<detail::ClusterLanes> cluster_lanes_;
   std::vector<std::size_t> cluster_corner_begin_;
   std::vector<Vec3> cluster_corners_;
